@@ -1,0 +1,45 @@
+# Jupyter Book 1.x configuration. Build: make book  (jupyter-book build . -W)
+title: "Impact Stresses in Wooden Baseball Bats, reproduced and checked"
+author: "The bat-impact book contributors"
+copyright: "2026"
+logo: ""
+only_build_toc_files: true
+exclude_patterns: [".venv", "_build", "**/.ipynb_checkpoints", ".pytest_cache", "**/.pytest_cache", ".hypothesis", "tests", "benchmarks", "batlib", "README.md", "*.egg-info"]
+
+execute:
+  execute_notebooks: force
+  timeout: 300
+  allow_errors: false
+
+parse:
+  myst_enable_extensions:
+    - amsmath
+    - colon_fence
+    - dollarmath
+    - html_image
+    - substitution
+
+bibtex_bibfiles:
+  - book/references.bib
+
+latex:
+  latex_documents:
+    targetname: book.tex
+
+html:
+  use_issues_button: false
+  use_repository_button: false
+  home_page_in_navbar: true
+
+sphinx:
+  config:
+    bibtex_reference_style: author_year
+    bibtex_default_style: plain
+    numfig: true
+    math_number_all: true
+    math_numfig: true
+    numfig_secnum_depth: 1
+    nb_execution_raise_on_error: true
+    nb_merge_streams: true
+    html_show_copyright: true
+    suppress_warnings: ["mystnb.unknown_mime_type"]

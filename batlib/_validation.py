@@ -1,0 +1,97 @@
+"""Input checks shared by the public functions.
+
+Every check raises an error whose message names the parameter and the
+range it must lie in, so a bad slider value or a typo fails loudly instead
+of propagating NaN through the book.
+"""
+
+from __future__ import annotations
+
+import numbers
+
+import numpy as np
+
+
+def as_float_array(name, value):
+    """Return ``value`` as a float array, or raise ``TypeError``/``ValueError``.
+
+    Parameters
+    ----------
+    name : str
+        Parameter name used in the error message.
+    value : float or array_like
+        Number or array of numbers.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``value`` as a float64 array (0-d for a scalar).
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not a real number or an array of real numbers.
+    ValueError
+        If any element is NaN or infinite.
+    """
+    if isinstance(value, (str, bytes)) or value is None:
+        raise TypeError(f"{name} must be a real number or an array of real numbers, "
+                        f"got {type(value).__name__}")
+    arr = np.asarray(value)
+    if arr.dtype == object or not (np.issubdtype(arr.dtype, np.number)
+                                   or np.issubdtype(arr.dtype, np.bool_)):
+        raise TypeError(f"{name} must be a real number or an array of real numbers, "
+                        f"got {type(value).__name__}")
+    if np.iscomplexobj(arr):
+        raise TypeError(f"{name} must be real, got a complex value")
+    arr = arr.astype(float, copy=False)
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite (no NaN or infinity), got {value!r}")
+    return arr
+
+
+def as_float(name, value):
+    """Return ``value`` as a Python float, checking type and finiteness.
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not a real scalar.
+    ValueError
+        If ``value`` is NaN or infinite.
+    """
+    if isinstance(value, bool) or not isinstance(value, (numbers.Real, np.ndarray)):
+        raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
+    arr = as_float_array(name, value)
+    if arr.ndim != 0:
+        raise TypeError(f"{name} must be a scalar, got an array of shape {arr.shape}")
+    return float(arr)
+
+
+def positive(name, value, unit=""):
+    """Return ``value`` as a float, raising ``ValueError`` unless it is > 0."""
+    v = as_float(name, value)
+    if v <= 0.0:
+        raise ValueError(f"{name} must be positive (> 0{' ' + unit if unit else ''}), got {v!r}")
+    return v
+
+
+def in_closed_interval(name, value, lo, hi, unit=""):
+    """Return ``value`` as a float array, raising ``ValueError`` outside [lo, hi]."""
+    arr = as_float_array(name, value)
+    bad = (arr < lo) | (arr > hi)
+    if np.any(bad):
+        first = arr[bad].flat[0] if arr.ndim else float(arr)
+        u = f" {unit}" if unit else ""
+        raise ValueError(f"{name} must lie in [{lo:g}, {hi:g}]{u}, got {first!r}")
+    return arr
+
+
+def choice(name, value, options):
+    """Return ``value`` if it is one of ``options``, else raise ``ValueError``."""
+    if not isinstance(value, str):
+        raise TypeError(f"{name} must be a string, one of {sorted(options)}, "
+                        f"got {type(value).__name__}")
+    if value not in options:
+        raise ValueError(f"{name} must be one of {sorted(options)}, got {value!r}")
+    return value

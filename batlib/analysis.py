@@ -1,0 +1,235 @@
+"""The public entry point: :func:`analyze`, the whole report in one call.
+
+Examples
+--------
+The report's central case, optimized maple bat struck 27 in from the knob:
+
+>>> import batlib
+>>> r = batlib.analyze("optimized", 27.0)
+>>> r.x.shape, r.shear.shape
+((331,), (331,))
+>>> round(float(r.v_out), 1), round(float(r.omega_out), 2)
+(2389.1, 14.26)
+
+A sweep over impact points is one vectorised call; results gain a leading
+axis:
+
+>>> import numpy as np
+>>> sweep = batlib.analyze("optimized", np.linspace(1, 33, 5))
+>>> sweep.bending_stress.shape
+(5, 331)
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+
+import numpy as np
+
+from . import _validation as _v
+from .dynamics import Collision, collide
+from .geometry import (MODELS, BatProperties, MassProperties, Profile, bat_properties,
+                       get_profile, mass_properties, stations)
+from .loads import impulsive_loads
+from .stresses import bending_stress, principal_stresses, shear_stress
+from .units import weight_to_mass
+
+
+@dataclasses.dataclass(frozen=True)
+class ImpactResult:
+    """Everything :func:`analyze` computes for one or many impacts.
+
+    Arrays marked *(S)* have the broadcast shape ``S`` of the inputs ``a``,
+    ``e``, ``omega``, ``v_ball``, ``d`` (``()`` for scalars); arrays marked
+    *(S, n)* have one more axis over the ``n`` stations ``x``.
+
+    Attributes
+    ----------
+    profile : Profile
+        The radius profile.
+    model : str
+        ``"corrected"`` or ``"report"``.
+    x : numpy.ndarray (n,)
+        Stations from the knob, in.
+    radius : numpy.ndarray (n,)
+        Radius at the stations, in.
+    a, e, omega, v_ball, d : numpy.ndarray (S)
+        Impact point (in), coefficient of restitution, angular velocity
+        before impact (rad/s), ball velocity before impact (in/s), centre of
+        rotation behind the knob before impact (in).
+    shear : numpy.ndarray (S, n)
+        Impulsive shear force V_i, lbf·s.
+    moment : numpy.ndarray (S, n)
+        Impulsive bending moment M_i, lbf·in·s.
+    bending_stress : numpy.ndarray (S, n)
+        Average bending stress at the outer fibre over the impact, psi.
+    shear_stress : numpy.ndarray (S, n)
+        Average shear stress at the neutral axis over the impact, psi.
+    sigma1, sigma3, tau_max : numpy.ndarray (S, n)
+        Principal stresses and maximum shear stress at the outer fibre
+        (where the transverse shear stress vanishes), psi.
+    v_out : numpy.ndarray (S)
+        Ball velocity after impact, in/s.
+    omega_out : numpy.ndarray (S)
+        Bat angular velocity after impact, rad/s.
+    d_out : numpy.ndarray (S)
+        Centre of rotation behind the knob after impact, in (±inf where
+        ``omega_out`` is 0).
+    impulse : numpy.ndarray (S)
+        Impulse of the ball on the bat, lbf·s.
+    mass : float
+        Bat mass, lbf·s²/in.
+    x_cm : float
+        Bat centre of mass from the knob, in.
+    I_cm : float
+        Bat moment of inertia about its centre of mass, lbf·s²·in.
+    ball_mass : float
+        Ball mass, lbf·s²/in.
+    wood_density : float
+        Wood weight density, lbf/in³.
+    impact_time : float
+        Impact duration, s.
+    collision : Collision
+        All pre- and post-impact velocities (see :class:`batlib.Collision`).
+    segments : MassProperties
+        m(x), x_c(x), I_c(x) of the segments [0, x] at the stations.
+    """
+
+    profile: Profile
+    model: str
+    x: np.ndarray
+    radius: np.ndarray
+    a: np.ndarray
+    e: np.ndarray
+    omega: np.ndarray
+    v_ball: np.ndarray
+    d: np.ndarray
+    shear: np.ndarray
+    moment: np.ndarray
+    bending_stress: np.ndarray
+    shear_stress: np.ndarray
+    sigma1: np.ndarray
+    sigma3: np.ndarray
+    tau_max: np.ndarray
+    v_out: np.ndarray
+    omega_out: np.ndarray
+    d_out: np.ndarray
+    impulse: np.ndarray
+    mass: float
+    x_cm: float
+    I_cm: float
+    ball_mass: float
+    wood_density: float
+    impact_time: float
+    collision: Collision
+    segments: MassProperties
+
+    @property
+    def bat(self):
+        """Whole-bat mass properties as a :class:`BatProperties`."""
+        return BatProperties(mass=self.mass, centroid=self.x_cm, inertia=self.I_cm,
+                             length=self.profile.length)
+
+
+@functools.lru_cache(maxsize=64)
+def _bat_tables(profile, wood_density, dx, model):
+    x = stations(profile.length, dx)
+    seg = mass_properties(profile, x, wood_density, model=model)
+    for arr in (seg.x, seg.mass, seg.centroid, seg.inertia):
+        arr.setflags(write=False)
+    radius = profile.radius(x)
+    radius.setflags(write=False)
+    bat = BatProperties(mass=float(seg.mass[-1]), centroid=float(seg.centroid[-1]),
+                        inertia=float(seg.inertia[-1]), length=profile.length)
+    return seg, radius, bat
+
+
+def analyze(profile="optimized", a=27.0, *, e=0.5, omega=50.0, v_ball=-1584.0, d=2.5,
+            ball_weight=0.3125, wood_density=0.0257, impact_time=0.0007, dx=0.1,
+            model="corrected"):
+    """Collision, impulsive loads and stresses of a ball striking a wooden bat.
+
+    Units are the report's: inches, seconds, pounds-force, psi.
+
+    Parameters
+    ----------
+    profile : str, Profile or callable, optional
+        ``"uniform"`` (R = 1 in), ``"profile1"``, ``"optimized"`` or
+        ``"profile2"`` (the report's polynomials), a :class:`Profile`, or a
+        vectorised function x (in) -> R (in) on a 33-in bat.
+    a : float or array_like, optional
+        Impact point, in from the knob, in [0, L].  Default 27 in.
+    e : float or array_like, optional
+        Coefficient of restitution, in [0, 1].  Default 0.5.
+    omega : float or array_like, optional
+        Bat angular velocity before impact, rad/s.  Default 50.
+    v_ball : float or array_like, optional
+        Ball velocity before impact, in/s; negative is toward the bat.
+        Default -1584 in/s (90 mph).
+    d : float or array_like, optional
+        Distance of the centre of rotation behind the knob before impact, in.
+        Default 2.5.
+    ball_weight : float, optional
+        Ball weight, lbf, positive.  Default 0.3125 (5 oz).
+    wood_density : float, optional
+        Wood weight density, lbf/in³, positive.  Default 0.0257 (the
+        appendix's "maple").
+    impact_time : float, optional
+        Duration of the impact, s, positive.  Default 0.0007.
+    dx : float, optional
+        Station spacing, in, in (0, L].  Default 0.1.
+    model : {"corrected", "report"}, optional
+        ``"corrected"`` (default): the physics with the report's errors
+        fixed.  ``"report"``: the appendix as coded (syntax repaired): the
+        moment of inertia integrand multiplied by 4 and without the slices'
+        rotary inertia R²/4, and the shear stress without pi.
+
+    ``a``, ``e``, ``omega``, ``v_ball`` and ``d`` broadcast together to a
+    shape ``S``; every per-station output then has shape ``S + (n,)``.
+
+    Returns
+    -------
+    ImpactResult
+
+    Raises
+    ------
+    ValueError
+        If ``a`` is outside [0, L]; ``e`` outside [0, 1]; any number is not
+        finite; ``ball_weight``, ``wood_density``, ``impact_time`` or ``dx``
+        is not positive, or ``dx > L``; the profile or model name is
+        unknown; the radius is not positive everywhere on [0, L]; or ball
+        and bat are not approaching each other at the contact point.
+    TypeError
+        If an argument is of the wrong type (a string for a number, say).
+    """
+    prof = get_profile(profile)
+    _v.choice("model", model, MODELS)
+    ball_weight = _v.positive("ball_weight", ball_weight, "lbf")
+    wood_density = _v.positive("wood_density", wood_density, "lbf/in^3")
+    impact_time = _v.positive("impact_time", impact_time, "s")
+    dx = _v.positive("dx", dx, "in")
+    if dx > prof.length:
+        raise ValueError(f"dx must lie in (0, {prof.length:g}] in (the bat length), "
+                         f"got {dx!r}")
+    seg, radius, bat = _bat_tables(prof, wood_density, dx, model)
+    m_b = weight_to_mass(ball_weight)
+    col = collide(bat, a, e=e, omega=omega, v_ball=v_ball, d=d, ball_mass=m_b)
+    shear, moment = impulsive_loads(seg, bat, col)
+    sigma = bending_stress(moment, radius, impact_time)
+    tau = shear_stress(shear, radius, impact_time, model=model)
+    s1, s3, tmax = principal_stresses(sigma)
+    shape = col.a.shape
+    return ImpactResult(
+        profile=prof, model=model, x=seg.x, radius=radius, a=col.a,
+        e=np.broadcast_to(np.asarray(e, float), shape),
+        omega=np.broadcast_to(np.asarray(omega, float), shape), v_ball=col.v,
+        d=np.broadcast_to(np.asarray(d, float), shape),
+        shear=shear, moment=moment, bending_stress=sigma, shear_stress=tau,
+        sigma1=s1, sigma3=s3, tau_max=tmax, v_out=col.v_out, omega_out=col.omega_out,
+        d_out=col.d_out, impulse=col.impulse, mass=bat.mass, x_cm=bat.centroid,
+        I_cm=bat.inertia, ball_mass=m_b, wood_density=wood_density,
+        impact_time=impact_time, collision=col, segments=seg)
+
+
+__all__ = ["ImpactResult", "analyze", "bat_properties"]

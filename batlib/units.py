@@ -1,0 +1,91 @@
+"""Units and conversions used throughout :mod:`batlib`.
+
+The report works in inches, seconds and pounds-force.  A mass is therefore
+expressed in lbf·s²/in (sometimes called a "slinch"), obtained from a weight
+in pounds-force by dividing by the gravitational acceleration in in/s², as the
+report's appendix does (``p=.0257/(32.2*12)``, ``mball=.3125/(32.2*12)``).
+
+Examples
+--------
+A 5-oz baseball (the lower limit of Official Baseball Rule 3.01):
+
+>>> from batlib.units import weight_to_mass, mass_to_ounces
+>>> m = weight_to_mass(5 / 16)          # 0.3125 lbf, the report's ball
+>>> round(m * 1e4, 4)                   # lbf·s²/in
+8.0875
+>>> round(mass_to_ounces(m), 6)
+5.0
+"""
+
+from __future__ import annotations
+
+#: Standard gravity in in/s², as used by the report: 32.2 ft/s² × 12 in/ft.
+GRAVITY = 32.2 * 12.0
+
+#: Ounces (avoirdupois, force) per pound-force.
+OUNCES_PER_POUND = 16.0
+
+#: Inches per second in one mile per hour (5280 × 12 / 3600).
+IN_PER_S_PER_MPH = 5280.0 * 12.0 / 3600.0
+
+
+def weight_to_mass(weight):
+    """Convert a weight to a mass.
+
+    Parameters
+    ----------
+    weight : float or array_like
+        Weight in lbf (or a weight density in lbf/in³).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Mass in lbf·s²/in (or mass density in lbf·s²/in⁴).
+    """
+    return weight / GRAVITY
+
+
+def mass_to_ounces(mass):
+    """Convert a mass in lbf·s²/in to its weight in ounces (ozf).
+
+    Parameters
+    ----------
+    mass : float or array_like
+        Mass in lbf·s²/in.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Weight in ounces.
+    """
+    return mass * GRAVITY * OUNCES_PER_POUND
+
+
+def inertia_to_oz_in2(inertia):
+    """Convert a moment of inertia from lbf·s²·in to oz·in².
+
+    The bat industry quotes swing weights in oz·in² (ounce-mass times inch
+    squared); that is the weight in ounces of the mass times the square of its
+    lever arm.
+
+    Parameters
+    ----------
+    inertia : float or array_like
+        Moment of inertia in lbf·s²·in.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Moment of inertia in oz·in².
+    """
+    return inertia * GRAVITY * OUNCES_PER_POUND
+
+
+def mph_to_in_per_s(speed):
+    """Convert a speed from mph to in/s (90 mph = 1584 in/s)."""
+    return speed * IN_PER_S_PER_MPH
+
+
+def in_per_s_to_mph(speed):
+    """Convert a speed from in/s to mph."""
+    return speed / IN_PER_S_PER_MPH

@@ -1,0 +1,140 @@
+"""Chapter 3: the rigid-body collision (eqs 3.1-3.13)."""
+
+import numpy as np
+import pytest
+
+import batlib
+from batlib.units import weight_to_mass
+
+M_BALL = weight_to_mass(0.3125)
+
+
+def momentum(bat, c):
+    return M_BALL * c.v + bat.mass * c.v_c, M_BALL * c.v_out + bat.mass * c.v_c_out
+
+
+def angular_momentum_about_knob(bat, c, omega, omega_out):
+    """About the fixed point x = 0 (any fixed point works for a free system)."""
+    before = M_BALL * c.v * c.a + bat.mass * c.v_c * bat.centroid + bat.inertia * omega
+    after = M_BALL * c.v_out * c.a + bat.mass * c.v_c_out * bat.centroid + bat.inertia * omega_out
+    return before, after
+
+
+def kinetic_energy(bat, v, v_c, omega):
+    return 0.5 * M_BALL * v**2 + 0.5 * bat.mass * v_c**2 + 0.5 * bat.inertia * omega**2
+
+
+@pytest.fixture
+def bat(profile_name):
+    return batlib.bat_properties(profile_name, 0.0257)
+
+
+A = np.linspace(0.0, 33.0, 67)
+
+
+def test_linear_and_angular_momentum_are_conserved(bat):
+    c = batlib.collide(bat, A, e=0.5, omega=50.0, v_ball=-1584.0, d=2.5, ball_mass=M_BALL)
+    before, after = momentum(bat, c)
+    np.testing.assert_allclose(after, before, rtol=1e-12)
+    before, after = angular_momentum_about_knob(bat, c, 50.0, c.omega_out)
+    np.testing.assert_allclose(after, before, rtol=1e-12)
+
+
+@pytest.mark.parametrize("e", [0.0, 0.3, 0.5, 1.0])
+def test_restitution_relation(bat, e):
+    c = batlib.collide(bat, A, e=e, omega=40.0, v_ball=-1200.0, d=3.0, ball_mass=M_BALL)
+    np.testing.assert_allclose(c.v_b_out - c.v_out, -e * (c.v_b - c.v), rtol=1e-12, atol=1e-9)
+    # kinematics eq 3.7 and the new centre of rotation eq 3.8
+    np.testing.assert_allclose(c.v_b_out, c.v_c_out + c.omega_out * c.y, rtol=1e-12)
+    np.testing.assert_allclose(c.v_c_out, (c.d_out + bat.centroid) * c.omega_out, rtol=1e-9)
+
+
+def test_energy_is_conserved_when_elastic_and_lost_otherwise(bat):
+    for e, check in [(1.0, "equal"), (0.5, "less")]:
+        c = batlib.collide(bat, A, e=e, omega=50.0, v_ball=-1584.0, d=2.5, ball_mass=M_BALL)
+        before = kinetic_energy(bat, c.v, c.v_c, 50.0)
+        after = kinetic_energy(bat, c.v_out, c.v_c_out, c.omega_out)
+        if check == "equal":
+            np.testing.assert_allclose(after, before, rtol=1e-12)
+        else:
+            assert np.all(after < before)
+
+
+def test_against_a_direct_linear_solve_of_eqs_3_4_to_3_7(bat):
+    # Unknowns (v', v_b', v_c', omega'); eqs 3.4, 3.5, 3.6, 3.7 are linear in them.
+    a, e, w, v, d = 20.0, 0.55, 45.0, -1400.0, 2.0
+    y = a - bat.centroid
+    v_c = (d + bat.centroid) * w
+    v_b = v_c + w * y
+    lhs = np.array([[M_BALL, 0, bat.mass, 0],
+                    [M_BALL * y, 0, 0, bat.inertia],
+                    [-1, 1, 0, 0],
+                    [0, 1, -1, -y]])
+    rhs = np.array([M_BALL * v + bat.mass * v_c, M_BALL * v * y + bat.inertia * w,
+                    -e * (v_b - v), 0.0])
+    vp, vbp, vcp, wp = np.linalg.solve(lhs, rhs)
+    c = batlib.collide(bat, a, e=e, omega=w, v_ball=v, d=d, ball_mass=M_BALL)
+    assert float(c.v_out) == pytest.approx(vp, rel=1e-12)
+    assert float(c.v_b_out) == pytest.approx(vbp, rel=1e-12)
+    assert float(c.v_c_out) == pytest.approx(vcp, rel=1e-12)
+    assert float(c.omega_out) == pytest.approx(wp, rel=1e-12)
+    assert float(c.d_out) == pytest.approx(vcp / wp - bat.centroid, rel=1e-12)
+
+
+def test_eq_3_9_as_printed_violates_momentum(bat):
+    v_printed = batlib.exit_velocity_as_printed(bat, 27.0, ball_mass=M_BALL)
+    c = batlib.collide(bat, 27.0, ball_mass=M_BALL)
+    assert abs(float(v_printed) - float(c.v_out)) > 100.0          # in/s
+    # the bat's momentum change that the printed v' would require from eq 3.4
+    # disagrees with the one eq 3.11 (angular momentum) gives
+    dv_c_linear = -M_BALL * (v_printed - c.v) / bat.mass
+    w_angular = 50.0 + M_BALL / bat.inertia * (c.v - v_printed) * c.y
+    v_b_restitution = v_printed + (c.v - c.v_b) * 0.5
+    residual = v_b_restitution - (c.v_c + dv_c_linear + w_angular * c.y)
+    assert abs(float(residual)) > 100.0
+    # while the appendix's coded form (m = M/m_b, M/I in the denominator) is the correct one
+    m = bat.mass / M_BALL
+    y = c.y
+    v_code = c.v + m * 1.5 * (c.v_c - c.v + 50.0 * y) / (1 + m + bat.mass / bat.inertia * y**2)
+    assert float(v_code) == pytest.approx(float(c.v_out), rel=1e-13)
+
+
+def test_infinitely_heavy_bat_limit():
+    # A bat of huge mass and inertia is not slowed: v' = v_b + e (v_b - v)
+    heavy = batlib.BatProperties(mass=1e12, centroid=20.0, inertia=1e14, length=33.0)
+    c = batlib.collide(heavy, 27.0, e=0.5, omega=50.0, v_ball=-1584.0, d=2.5, ball_mass=M_BALL)
+    v_b = (2.5 + 27.0) * 50.0
+    assert float(c.v_out) == pytest.approx(v_b + 0.5 * (v_b + 1584.0), rel=1e-9)
+
+
+def test_impact_at_centre_of_mass_leaves_spin_unchanged(bat):
+    c = batlib.collide(bat, bat.centroid, ball_mass=M_BALL)
+    assert float(c.omega_out) == pytest.approx(50.0, abs=1e-12)
+
+
+def test_impact_at_centre_of_percussion_leaves_pivot_at_rest(bat):
+    # Strike a bat at rest pivoting nowhere (omega = 0 is not a collision), so
+    # take the swinging bat and check the velocity change at the pivot is zero.
+    pivot = -2.5
+    cop = float(batlib.center_of_percussion(bat, pivot))
+    c = batlib.collide(bat, cop, ball_mass=M_BALL)
+    dv_pivot = c.delta_v_c + c.delta_omega * (pivot - bat.centroid)
+    assert float(dv_pivot) == pytest.approx(0.0, abs=1e-9 * abs(float(c.delta_v_c)))
+
+
+def test_broadcasting_matches_scalar_calls(bat):
+    a = np.array([10.0, 20.0, 30.0])[:, None]
+    w = np.array([30.0, 60.0])[None, :]
+    c = batlib.collide(bat, a, omega=w, ball_mass=M_BALL)
+    assert c.v_out.shape == (3, 2)
+    for i in range(3):
+        for j in range(2):
+            s = batlib.collide(bat, float(a[i, 0]), omega=float(w[0, j]), ball_mass=M_BALL)
+            assert c.v_out[i, j] == pytest.approx(float(s.v_out), rel=1e-14)
+
+
+def test_new_centre_of_rotation_is_infinite_for_pure_translation():
+    bat = batlib.bat_properties("uniform")
+    # choose omega' = 0 exactly: strike at the centre of mass a bat that is not turning
+    c = batlib.collide(bat, bat.centroid, omega=0.0, v_ball=-1000.0, ball_mass=M_BALL)
+    assert np.isinf(c.d_out)
