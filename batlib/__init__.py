@@ -15,11 +15,12 @@ Every function takes ``model="corrected"`` (the physics, default) or
 """
 
 from . import dynamics, geometry, loads, stresses, units
-from .analysis import ImpactResult, analyze
+from .analysis import ImpactResult, analyze, collide_cut_bat
 from .dynamics import Collision, center_of_percussion, collide, exit_velocity_as_printed
 from .geometry import (BAT_LENGTH, PROFILE_LABELS, REPORT_DENSITIES, REPORT_POLYNOMIALS,
                        BatProperties, MassProperties, Profile, bat_properties,
-                       bezier_curve, blending_functions, fit_polynomial, get_profile,
+                       bezier_curve, blending_functions, fit_control_points,
+                       fit_polynomial, get_profile,
                        mass_properties, stations)
 from .loads import impulsive_loads
 from .stresses import bending_stress, principal_stresses, shear_stress
@@ -33,8 +34,8 @@ __all__ = [
     "BAT_LENGTH", "PROFILES", "PROFILE_LABELS", "REPORT_DENSITIES", "REPORT_POLYNOMIALS",
     "BatProperties", "Collision", "ImpactResult", "MassProperties", "Profile",
     "analyze", "bat_properties", "bending_stress", "bezier_curve", "blending_functions",
-    "center_of_percussion", "collide", "dynamics", "exit_velocity_as_printed",
-    "fit_polynomial", "geometry", "get_profile", "impulsive_loads", "loads",
+    "center_of_percussion", "collide", "collide_cut_bat", "dynamics", "exit_velocity_as_printed",
+    "fit_control_points", "fit_polynomial", "geometry", "get_profile", "impulsive_loads", "loads",
     "mass_properties", "principal_stresses", "shear_stress", "stations", "stresses",
     "units",
 ]

@@ -232,4 +232,54 @@ def analyze(profile="optimized", a=27.0, *, e=0.5, omega=50.0, v_ball=-1584.0, d
         impact_time=impact_time, collision=col, segments=seg)
 
 
-__all__ = ["ImpactResult", "analyze", "bat_properties"]
+def collide_cut_bat(profile="optimized", a=27.0, *, e=0.5, omega=50.0, v_ball=-1584.0,
+                    d=2.5, ball_weight=0.3125, wood_density=0.0257, model="report"):
+    """The collision as the appendix's Figure 4/5 block computes it.
+
+    The "Multi Radius" script's sweep over the impact point ``a`` uses the
+    *cumulative* arrays ``mbat``, ``Xc``, ``Ic`` evaluated at ``a`` in place
+    of the whole-bat values: each impact is computed for the bat cut off at
+    the impact point, the segment ``[0, a]``.  This function reproduces that
+    (syntax repaired, the centroid normalised) so the book can show what the
+    report's Figures 4 and 5 plotted.  It is not physics: use
+    :func:`analyze` or :func:`batlib.collide` with the whole bat.
+
+    Parameters
+    ----------
+    profile : str, Profile or callable, optional
+        Radius profile.
+    a : float or array_like, optional
+        Impact point, in from the knob, in (0, L].
+    e, omega, v_ball, d : float or array_like, optional
+        As in :func:`analyze`.
+    ball_weight : float, optional
+        Ball weight, lbf.
+    wood_density : float, optional
+        Wood weight density, lbf/in³.
+    model : {"report", "corrected"}, optional
+        Moment-of-inertia model of the cut bat; default ``"report"``, as coded.
+
+    Returns
+    -------
+    Collision
+        With the cut bat's values; ``y = a - x_c(a)``.
+
+    Raises
+    ------
+    ValueError
+        If ``a`` is not in (0, L] or other inputs are invalid as in
+        :func:`analyze`.
+    """
+    prof = get_profile(profile)
+    a = _v.in_closed_interval("a", a, 0.0, prof.length, "in (the bat length)")
+    if np.any(a <= 0.0):
+        raise ValueError(f"a must lie in (0, {prof.length:g}] in for the cut bat "
+                         "(the segment [0, a] must have mass)")
+    seg = mass_properties(prof, a, wood_density, model=model)
+    cut = BatProperties(mass=seg.mass, centroid=seg.centroid, inertia=seg.inertia,
+                        length=prof.length)
+    return collide(cut, a, e=e, omega=omega, v_ball=v_ball, d=d,
+                   ball_mass=weight_to_mass(_v.positive("ball_weight", ball_weight, "lbf")))
+
+
+__all__ = ["ImpactResult", "analyze", "bat_properties", "collide_cut_bat"]

@@ -237,6 +237,76 @@ def fit_polynomial(control_points, degree=6, step=0.05):
     return np.polyfit(x, y, degree)
 
 
+def fit_control_points(coefficients, *, zero_slope=True, length=BAT_LENGTH, initial=None,
+                       degree=6, step=0.05):
+    """Recover Bezier control points from a printed polynomial profile.
+
+    Finds the control points whose Bezier curve, sampled and fitted by the
+    report's procedure (:func:`fit_polynomial`), gives back the polynomial
+    ``coefficients``, by nonlinear least squares on the radius at 331
+    stations over ``[0, L]``.  The end points sit at ``x = 0`` and
+    ``x = L``.
+
+    Parameters
+    ----------
+    coefficients : array_like
+        Polynomial coefficients of R(x), highest power first (in, x in in).
+    zero_slope : bool, optional
+        If True (the constraint the report's text states), each end point
+        and its neighbouring control point share the same y, leaving four
+        unknowns ``(y0, x1, x2, y3)``.  If False, the interior control
+        points are free: six unknowns ``(y0, x1, y1, x2, y2, y3)``.
+    length : float, optional
+        Bat length L, in.
+    initial : array_like, optional
+        Starting guess for the unknowns, in the order above.  Default: the
+        printed end radii and interior x at L/3 and 2L/3.
+    degree, step : optional
+        The fitting procedure's polynomial degree and parameter step.
+
+    Returns
+    -------
+    control_points : numpy.ndarray, shape (4, 2)
+        Recovered ``(x, y)`` of P0..P3, in.
+    max_radius_error : float
+        Largest difference, in inches, over ``[0, L]`` between the refitted
+        and the given polynomial.
+
+    Raises
+    ------
+    ValueError
+        If ``coefficients`` is empty or not finite, or ``length`` is not
+        positive.
+    """
+    from scipy.optimize import least_squares
+
+    c = _v.as_float_array("coefficients", coefficients)
+    if c.ndim != 1 or c.size == 0:
+        raise ValueError("coefficients must be a non-empty 1-D sequence")
+    length = _v.positive("length", length, "in")
+    xs = np.linspace(0.0, length, 331)
+    target = np.polyval(c, xs)
+
+    def points(p):
+        if zero_slope:
+            y0, x1, x2, y3 = p
+            return np.array([[0.0, y0], [x1, y0], [x2, y3], [length, y3]])
+        y0, x1, y1, x2, y2, y3 = p
+        return np.array([[0.0, y0], [x1, y1], [x2, y2], [length, y3]])
+
+    if initial is None:
+        r0, r1 = target[0], target[-1]
+        initial = ([r0, length / 3, 2 * length / 3, r1] if zero_slope
+                   else [r0, length / 3, r0, 2 * length / 3, r1, r1])
+
+    def residual(p):
+        return np.polyval(fit_polynomial(points(p), degree=degree, step=step), xs) - target
+
+    sol = least_squares(residual, np.asarray(initial, float), xtol=1e-15, ftol=1e-15,
+                        gtol=1e-15, max_nfev=2000)
+    return points(sol.x), float(np.max(np.abs(sol.fun)))
+
+
 # ---------------------------------------------------------------- profiles
 @dataclasses.dataclass(frozen=True)
 class Profile:

@@ -29,6 +29,40 @@ OUNCES_PER_POUND = 16.0
 IN_PER_S_PER_MPH = 5280.0 * 12.0 / 3600.0
 
 
+#: Weight density of water, lbf/in³ (1000 kg/m³ = 62.43 lbf/ft³).
+WATER_WEIGHT_DENSITY = 62.428 / 1728.0
+
+
+def weight_density_from_specific_gravity(specific_gravity, moisture_content=0.12):
+    """Weight density of wood, lbf/in³, from its specific gravity.
+
+    The Wood Handbook's specific gravity is based on oven-dry weight and the
+    volume at the stated moisture content; the wood's actual weight includes
+    its water, so ``w = G (1 + MC) w_water``.
+
+    Parameters
+    ----------
+    specific_gravity : float or array_like
+        Specific gravity (oven-dry weight, volume at ``moisture_content``),
+        dimensionless.
+    moisture_content : float, optional
+        Moisture content as a fraction of oven-dry weight (0.12 for 12 %).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Weight density in lbf/in³.
+
+    Examples
+    --------
+    Sugar maple, G = 0.63 at 12 % (Wood Handbook Table 5-3):
+
+    >>> round(weight_density_from_specific_gravity(0.63), 5)
+    0.02549
+    """
+    return specific_gravity * (1.0 + moisture_content) * WATER_WEIGHT_DENSITY
+
+
 def weight_to_mass(weight):
     """Convert a weight to a mass.
 

@@ -138,3 +138,19 @@ def test_new_centre_of_rotation_is_infinite_for_pure_translation():
     # choose omega' = 0 exactly: strike at the centre of mass a bat that is not turning
     c = batlib.collide(bat, bat.centroid, omega=0.0, v_ball=-1000.0, ball_mass=M_BALL)
     assert np.isinf(c.d_out)
+
+
+def test_cut_bat_collision_uses_the_segment_up_to_the_impact_point():
+    a = np.array([5.0, 20.0, 33.0])
+    c = batlib.collide_cut_bat("optimized", a, model="report")
+    seg = batlib.mass_properties("optimized", a, model="report")
+    for i in range(3):
+        cut = batlib.BatProperties(float(seg.mass[i]), float(seg.centroid[i]),
+                                   float(seg.inertia[i]), 33.0)
+        one = batlib.collide(cut, a[i], ball_mass=M_BALL)
+        assert c.v_out[i] == pytest.approx(float(one.v_out), rel=1e-13)
+    # at a = L the cut bat is the whole bat
+    whole = batlib.analyze("optimized", 33.0, model="report")
+    assert c.v_out[-1] == pytest.approx(float(whole.v_out), rel=1e-12)
+    with pytest.raises(ValueError, match=r"a must lie in \(0, 33\]"):
+        batlib.collide_cut_bat("optimized", 0.0)

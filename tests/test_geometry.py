@@ -111,3 +111,22 @@ def test_stations_cover_the_bat():
     np.testing.assert_allclose(np.diff(x), 0.1, rtol=1e-9)
     y = batlib.stations(33.0, 0.7)           # 0.7 does not divide 33
     assert y[-1] == 33.0 and np.all(np.diff(y) <= 0.7)
+
+
+@pytest.mark.parametrize("zero_slope", [True, False])
+def test_control_points_round_trip(zero_slope):
+    # pick control points, run the report's procedure, recover them
+    truth = np.array([[0, 0.55], [14.0, 0.55 if zero_slope else 0.6],
+                      [24.0, 1.3 if zero_slope else 1.2], [33, 1.3]])
+    coeffs = batlib.fit_polynomial(truth)
+    found, err = batlib.fit_control_points(coeffs, zero_slope=zero_slope)
+    np.testing.assert_allclose(found, truth, atol=1e-5)
+    assert err < 1e-8
+
+
+def test_control_points_of_a_printed_profile_reproduce_its_coefficients():
+    printed = np.array(REPORT_POLYNOMIALS["optimized"])
+    found, err = batlib.fit_control_points(printed, zero_slope=True)
+    assert err < 1e-6                                      # inches, over the whole bat
+    refit = batlib.fit_polynomial(found)
+    np.testing.assert_allclose(refit, printed, rtol=1e-4)
