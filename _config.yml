@@ -32,6 +32,8 @@ html:
   home_page_in_navbar: true
 
 sphinx:
+  extra_extensions:
+    - sphinx-mathjax-offline   # MathJax 3 served from _static: equations render offline
   config:
     bibtex_reference_style: author_year
     bibtex_default_style: plain

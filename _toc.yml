@@ -5,6 +5,9 @@ parts:
   - caption: Front matter
     chapters:
       - file: book/nomenclature
+  - caption: The report, reproduced
+    chapters:
+      - file: notebooks/02_geometry
   - caption: Back matter
     chapters:
       - file: book/bibliography

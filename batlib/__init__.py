@@ -16,7 +16,8 @@ Every function takes ``model="corrected"`` (the physics, default) or
 
 from . import dynamics, geometry, loads, stresses, units
 from .analysis import ImpactResult, analyze, collide_cut_bat
-from .dynamics import Collision, center_of_percussion, collide, exit_velocity_as_printed
+from .dynamics import (Collision, center_of_percussion, collide, exit_velocity_as_printed,
+                       sweet_spot)
 from .geometry import (BAT_LENGTH, PROFILE_LABELS, REPORT_DENSITIES, REPORT_POLYNOMIALS,
                        BatProperties, MassProperties, Profile, bat_properties,
                        bezier_curve, blending_functions, fit_control_points,
@@ -36,6 +37,6 @@ __all__ = [
     "analyze", "bat_properties", "bending_stress", "bezier_curve", "blending_functions",
     "center_of_percussion", "collide", "collide_cut_bat", "dynamics", "exit_velocity_as_printed",
     "fit_control_points", "fit_polynomial", "geometry", "get_profile", "impulsive_loads", "loads",
-    "mass_properties", "principal_stresses", "shear_stress", "stations", "stresses",
+    "mass_properties", "principal_stresses", "shear_stress", "stations", "stresses", "sweet_spot",
     "units",
 ]

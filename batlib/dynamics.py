@@ -218,6 +218,51 @@ def exit_velocity_as_printed(bat, a, *, e=0.5, omega=50.0, v_ball=-1584.0, d=2.5
         1 + m + (ball_mass / bat.inertia) * c.y**2)
 
 
+def sweet_spot(bat, *, omega=50.0, v_ball=-1584.0, d=2.5, ball_mass):
+    """Impact point of greatest exit speed, and that speed (closed form).
+
+    With ``u = a - x_c`` the exit velocity is
+    ``v' = v + (1 + e)(B + omega u) / (k + c u**2)``, ``B = (d + x_c) omega - v``,
+    ``k = 1 + m_b/M``, ``c = m_b/I``.  Setting ``dv'/du = 0`` gives
+    ``u* = (-B + sqrt(B**2 + omega**2 k / c)) / omega``, independent of ``e``.
+    The result is clipped to the bat, ``[0, L]``.
+
+    Parameters
+    ----------
+    bat : BatProperties
+        Whole-bat mass properties.
+    omega : float or array_like, optional
+        Bat angular velocity before impact, rad/s, positive.
+    v_ball : float or array_like, optional
+        Ball velocity before impact, in/s.
+    d : float or array_like, optional
+        Centre of rotation behind the knob, in.
+    ball_mass : float
+        Ball mass, lbf·s²/in.
+
+    Returns
+    -------
+    numpy.ndarray
+        Impact point of greatest exit speed, in from the knob.
+
+    Raises
+    ------
+    ValueError
+        If ``omega`` is not positive or inputs are not finite.
+    """
+    m_b = _v.positive("ball_mass", ball_mass, "lbf*s^2/in")
+    omega = _v.as_float_array("omega", omega)
+    if np.any(omega <= 0):
+        raise ValueError("omega must be positive (> 0 rad/s) for a sweet spot")
+    v = _v.as_float_array("v_ball", v_ball)
+    d = _v.as_float_array("d", d)
+    B = (d + bat.centroid) * omega - v
+    k = 1.0 + m_b / bat.mass
+    c = m_b / bat.inertia
+    u = (-B + np.sqrt(B**2 + omega**2 * k / c)) / omega
+    return np.clip(bat.centroid + u, 0.0, bat.length)
+
+
 def center_of_percussion(bat, pivot):
     """Centre of percussion for a pivot, in inches from the knob.
 

@@ -154,3 +154,14 @@ def test_cut_bat_collision_uses_the_segment_up_to_the_impact_point():
     assert c.v_out[-1] == pytest.approx(float(whole.v_out), rel=1e-12)
     with pytest.raises(ValueError, match=r"a must lie in \(0, 33\]"):
         batlib.collide_cut_bat("optimized", 0.0)
+
+
+@pytest.mark.parametrize("density", [0.0257, 0.01987])
+def test_sweet_spot_closed_form_against_numerical_maximum(profile_name, density):
+    from scipy.optimize import minimize_scalar
+    bat = batlib.bat_properties(profile_name, density)
+    a_star = float(batlib.sweet_spot(bat, ball_mass=M_BALL))
+    for e in (0.2, 0.5, 0.9):                  # the sweet spot does not depend on e
+        res = minimize_scalar(lambda a: -float(batlib.collide(bat, a, e=e, ball_mass=M_BALL).v_out),
+                              bounds=(0, 33), method="bounded", options={"xatol": 1e-9})
+        assert res.x == pytest.approx(a_star, abs=1e-6)
