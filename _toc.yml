@@ -8,6 +8,7 @@ parts:
   - caption: The report, reproduced
     chapters:
       - file: notebooks/02_geometry
+      - file: notebooks/03_dynamics
   - caption: Back matter
     chapters:
       - file: book/bibliography
