@@ -20,7 +20,7 @@ $(STAMP): environment.txt pyproject.toml
 	touch $(STAMP)
 
 book: $(STAMP)
-	$(VENV)/bin/jupyter-book build . --warningiserror --keep-going --path-output .
+	$(VENV)/bin/jupyter-book build . --all --warningiserror --keep-going --path-output .
 
 test: $(STAMP)
 	$(PY) -m pytest -v

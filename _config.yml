@@ -4,7 +4,7 @@ author: "The bat-impact book contributors"
 copyright: "2026"
 logo: ""
 only_build_toc_files: true
-exclude_patterns: [".venv", "_build", "**/.ipynb_checkpoints", ".pytest_cache", "**/.pytest_cache", ".hypothesis", "tests", "benchmarks", "batlib", "README.md", "*.egg-info"]
+exclude_patterns: ["book/_ext", ".venv", "_build", "**/.ipynb_checkpoints", ".pytest_cache", "**/.pytest_cache", ".hypothesis", "tests", "benchmarks", "batlib", "README.md", "*.egg-info"]
 
 execute:
   execute_notebooks: force
@@ -32,11 +32,13 @@ html:
   home_page_in_navbar: true
 
 sphinx:
+  local_extensions:
+    authoryear: book/_ext
   extra_extensions:
     - sphinx-mathjax-offline   # MathJax 3 served from _static: equations render offline
   config:
     bibtex_reference_style: author_year
-    bibtex_default_style: plain
+    bibtex_default_style: authoryear
     numfig: true
     math_number_all: true
     math_numfig: true
