@@ -25,6 +25,8 @@ from .geometry import (BAT_LENGTH, PROFILE_LABELS, REPORT_DENSITIES, REPORT_POLY
                        mass_properties, stations)
 from .loads import impulsive_loads
 from .stresses import bending_stress, principal_stresses, shear_stress
+from .failure import critical_impact_points, handle_peak
+from . import failure
 
 __version__ = "0.1.0"
 
@@ -35,7 +37,7 @@ __all__ = [
     "BAT_LENGTH", "PROFILES", "PROFILE_LABELS", "REPORT_DENSITIES", "REPORT_POLYNOMIALS",
     "BatProperties", "Collision", "ImpactResult", "MassProperties", "Profile",
     "analyze", "bat_properties", "bending_stress", "bezier_curve", "blending_functions",
-    "center_of_percussion", "collide", "collide_cut_bat", "dynamics", "exit_velocity_as_printed",
+    "center_of_percussion", "critical_impact_points", "failure", "handle_peak", "collide", "collide_cut_bat", "dynamics", "exit_velocity_as_printed",
     "fit_control_points", "fit_polynomial", "geometry", "get_profile", "impulsive_loads", "loads",
     "mass_properties", "principal_stresses", "shear_stress", "stations", "stresses", "sweet_spot",
     "units",

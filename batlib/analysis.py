@@ -31,6 +31,7 @@ from . import _validation as _v
 from .dynamics import Collision, collide
 from .geometry import (MODELS, BatProperties, MassProperties, Profile, bat_properties,
                        get_profile, mass_properties, stations)
+from .geometry import _check_radius as _check_positive_radius
 from .loads import impulsive_loads
 from .stresses import bending_stress, principal_stresses, shear_stress
 from .units import weight_to_mass
@@ -145,9 +146,14 @@ def _bat_tables(profile, wood_density, dx, model):
     return seg, radius, bat
 
 
+@functools.lru_cache(maxsize=64)
+def _whole_bat(profile, wood_density, model):
+    return bat_properties(profile, wood_density, model=model)
+
+
 def analyze(profile="optimized", a=27.0, *, e=0.5, omega=50.0, v_ball=-1584.0, d=2.5,
             ball_weight=0.3125, wood_density=0.0257, impact_time=0.0007, dx=0.1,
-            model="corrected"):
+            model="corrected", x=None):
     """Collision, impulsive loads and stresses of a ball striking a wooden bat.
 
     Units are the report's: inches, seconds, pounds-force, psi.
@@ -184,6 +190,9 @@ def analyze(profile="optimized", a=27.0, *, e=0.5, omega=50.0, v_ball=-1584.0, d
         fixed.  ``"report"``: the appendix as coded (syntax repaired): the
         moment of inertia integrand multiplied by 4 and without the slices'
         rotary inertia R²/4, and the shear stress without pi.
+    x : array_like, optional
+        Evaluate the loads and stresses at these positions (in, in [0, L],
+        1-D) instead of the stations ``0, dx, …, L``; ``dx`` is then unused.
 
     ``a``, ``e``, ``omega``, ``v_ball`` and ``d`` broadcast together to a
     shape ``S``; every per-station output then has shape ``S + (n,)``.
@@ -212,7 +221,16 @@ def analyze(profile="optimized", a=27.0, *, e=0.5, omega=50.0, v_ball=-1584.0, d
     if dx > prof.length:
         raise ValueError(f"dx must lie in (0, {prof.length:g}] in (the bat length), "
                          f"got {dx!r}")
-    seg, radius, bat = _bat_tables(prof, wood_density, dx, model)
+    if x is None:
+        seg, radius, bat = _bat_tables(prof, wood_density, dx, model)
+    else:
+        xs = _v.as_float_array("x", x)
+        if xs.ndim != 1:
+            raise ValueError(f"x must be a 1-D array of positions, got shape {xs.shape}")
+        seg = mass_properties(prof, xs, wood_density, model=model)
+        radius = prof.radius(seg.x)
+        _check_positive_radius(prof, radius, seg.x)
+        bat = _whole_bat(prof, wood_density, model)
     m_b = weight_to_mass(ball_weight)
     col = collide(bat, a, e=e, omega=omega, v_ball=v_ball, d=d, ball_mass=m_b)
     shear, moment = impulsive_loads(seg, bat, col)

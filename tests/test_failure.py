@@ -1,0 +1,53 @@
+"""The handle-side peak and the critical impact points."""
+
+import numpy as np
+import pytest
+
+import batlib
+
+
+def test_analyze_at_given_points_matches_the_stations():
+    r = batlib.analyze("optimized", 18.0)
+    pts = np.array([0.0, 3.3, 17.9, 18.0, 33.0])
+    q = batlib.analyze("optimized", 18.0, x=pts)
+    idx = np.searchsorted(r.x, pts - 1e-9)
+    np.testing.assert_allclose(q.bending_stress, r.bending_stress[idx], rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(q.shear, r.shear[idx], rtol=1e-12, atol=1e-12)
+    with pytest.raises(ValueError, match="x must lie in"):
+        batlib.analyze("optimized", 18.0, x=[1.0, 40.0])
+
+
+@pytest.mark.parametrize("model", ["corrected", "report"])
+def test_handle_peak_is_the_interior_maximum_of_a_fine_grid(model):
+    x_peak, s_peak = batlib.handle_peak("optimized", 15.0, model=model)
+    fine = np.linspace(0.01, 14.5, 14491)
+    s = batlib.analyze("optimized", 15.0, model=model, x=fine).bending_stress
+    i = np.argmax(np.abs(s))
+    assert 0 < i < fine.size - 1                       # interior, not at the ends
+    assert x_peak == pytest.approx(fine[i], abs=2e-3)
+    assert abs(s_peak) >= np.max(np.abs(s)) - 1e-6 * abs(s_peak)
+    assert np.sign(s_peak) == np.sign(s[i])
+
+
+def test_no_handle_peak_when_the_peaks_merge():
+    x_peak, s_peak = batlib.handle_peak("optimized", 5.0)
+    assert np.isnan(x_peak) and np.isnan(s_peak)
+
+
+@pytest.mark.parametrize("model", ["corrected", "report"])
+def test_critical_impact_points_are_roots(model):
+    strength = 14000.0
+    roots = batlib.critical_impact_points(strength, "optimized", model=model)
+    assert roots, "the peak must reach 14,000 psi somewhere"
+    for a in roots:
+        assert abs(batlib.handle_peak("optimized", a, model=model)[1]) == pytest.approx(
+            strength, rel=1e-7)
+    # on the handle side of the first crossing the peak exceeds the strength
+    a0 = roots[0]
+    assert abs(batlib.handle_peak("optimized", a0 - 1.0, model=model)[1]) > strength
+    assert abs(batlib.handle_peak("optimized", a0 + 1.0, model=model)[1]) < strength
+
+
+def test_critical_impact_point_rejects_bad_strength():
+    with pytest.raises(ValueError, match="strength must be positive"):
+        batlib.critical_impact_points(0.0)
