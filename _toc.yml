@@ -9,6 +9,7 @@ parts:
     chapters:
       - file: notebooks/02_geometry
       - file: notebooks/03_dynamics
+      - file: notebooks/04_loads
   - caption: Back matter
     chapters:
       - file: book/bibliography
