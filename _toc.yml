@@ -10,6 +10,7 @@ parts:
       - file: notebooks/02_geometry
       - file: notebooks/03_dynamics
       - file: notebooks/04_loads
+      - file: notebooks/05_stresses
   - caption: Back matter
     chapters:
       - file: book/bibliography

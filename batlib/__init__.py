@@ -26,7 +26,7 @@ from .geometry import (BAT_LENGTH, PROFILE_LABELS, REPORT_DENSITIES, REPORT_POLY
 from .loads import impulsive_loads
 from .stresses import bending_stress, principal_stresses, shear_stress
 from .failure import critical_impact_points, handle_peak
-from . import failure
+from . import failure, materials
 
 __version__ = "0.1.0"
 
@@ -39,6 +39,6 @@ __all__ = [
     "analyze", "bat_properties", "bending_stress", "bezier_curve", "blending_functions",
     "center_of_percussion", "critical_impact_points", "failure", "handle_peak", "collide", "collide_cut_bat", "dynamics", "exit_velocity_as_printed",
     "fit_control_points", "fit_polynomial", "geometry", "get_profile", "impulsive_loads", "loads",
-    "mass_properties", "principal_stresses", "shear_stress", "stations", "stresses", "sweet_spot",
+    "mass_properties", "materials", "principal_stresses", "shear_stress", "stations", "stresses", "sweet_spot",
     "units",
 ]

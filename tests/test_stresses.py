@@ -1,5 +1,7 @@
 """Chapter 5: stresses in a solid round section."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 from scipy import integrate
@@ -57,3 +59,15 @@ def test_analyze_stresses_follow_the_loads(profile_name):
                                4 * r.shear / (3 * np.pi * r.radius**2 * r.impact_time))
     np.testing.assert_allclose(r.tau_max, np.abs(r.bending_stress) / 2)
     np.testing.assert_allclose(r.sigma1, np.maximum(r.bending_stress, 0), atol=1e-9)
+
+
+def test_wood_handbook_values_and_density():
+    # USDA Wood Handbook FPL-GTR-190 (2010), Table 5-3 (../shared/reference/physics-data.md)
+    from batlib.materials import SUGAR_MAPLE, WHITE_ASH, YELLOW_BIRCH
+    assert (SUGAR_MAPLE.modulus_of_rupture, SUGAR_MAPLE.shear_strength) == (15800.0, 2330.0)
+    assert (WHITE_ASH.modulus_of_rupture, WHITE_ASH.shear_strength) == (15000.0, 1910.0)
+    assert YELLOW_BIRCH.modulus_of_rupture == 16600.0
+    # weight density = G (1 + MC) * water: 0.63 * 1.12 * 62.428/1728
+    assert SUGAR_MAPLE.weight_density == pytest.approx(0.63 * 1.12 * 62.428 / 1728)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        SUGAR_MAPLE.modulus_of_rupture = 1.0
