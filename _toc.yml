@@ -11,6 +11,10 @@ parts:
       - file: notebooks/03_dynamics
       - file: notebooks/04_loads
       - file: notebooks/05_stresses
+  - caption: Checking the report
+    chapters:
+      - file: notebooks/errata
+      - file: notebooks/verdict
   - caption: Back matter
     chapters:
       - file: book/bibliography
