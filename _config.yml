@@ -27,6 +27,7 @@ latex:
     targetname: book.tex
 
 html:
+  favicon: book/_static/favicon.png
   use_issues_button: false
   use_repository_button: false
   home_page_in_navbar: true
@@ -34,6 +35,7 @@ html:
 sphinx:
   local_extensions:
     authoryear: book/_ext
+    cleanpage: book/_ext
   extra_extensions:
     - sphinx-mathjax-offline   # MathJax 3 served from _static: equations render offline
   config:
@@ -45,5 +47,6 @@ sphinx:
     numfig_secnum_depth: 1
     nb_execution_raise_on_error: true
     nb_merge_streams: true
+    nb_ipywidgets_js: {}      # explorers need a kernel; no widget JS from a CDN in the static book
     html_show_copyright: true
     suppress_warnings: ["mystnb.unknown_mime_type"]

@@ -1,0 +1,35 @@
+"""Small fixes to the rendered pages, so that they load without console errors.
+
+* sphinx-thebe 0.3 adds its configuration script to every page twice, which
+  raises "Identifier 'THEBE_JS_URL' has already been declared": keep one copy.
+* pydata-sphinx-theme logs an error when no colour mode is stored; give it a
+  default ("light").
+"""
+
+
+def _dedupe_scripts(app, pagename, templatename, context, doctree):
+    scripts = context.get("script_files")
+    if not scripts:
+        return
+    seen, unique = set(), []
+    for js in scripts:
+        # the same file or inline body (filename None or ""), whatever its priority
+        key = (getattr(js, "filename", str(js)) or "",
+               tuple(sorted(getattr(js, "attributes", {}).items())))
+        if key in seen:
+            continue
+        seen.add(key)
+        unique.append(js)
+    scripts[:] = unique
+
+
+def _default_mode(app, config):
+    context = dict(config.html_context or {})
+    context.setdefault("default_mode", "light")
+    config.html_context = context
+
+
+def setup(app):
+    app.connect("config-inited", _default_mode)
+    app.connect("html-page-context", _dedupe_scripts, priority=900)
+    return {"parallel_read_safe": True, "parallel_write_safe": True}
