@@ -8,7 +8,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: book test bench clean venv
+.PHONY: book test bench app chromium clean venv
 
 venv: $(STAMP)
 
@@ -22,11 +22,24 @@ $(STAMP): environment.txt pyproject.toml
 book: $(STAMP)
 	$(VENV)/bin/jupyter-book build . --all --warningiserror --keep-going --path-output .
 
-test: $(STAMP)
+# The browser tests read the built book, so the book is built (and must build
+# without warnings) before the tests run.
+test: $(STAMP) chromium book
 	$(PY) -m pytest -v
 
 bench: $(STAMP)
 	$(PY) benchmarks/bench_analyze.py
+	MPLBACKEND=Agg $(PY) benchmarks/bench_slider.py
+
+APP_PORT ?= 8866
+app: $(STAMP)
+	@echo "Classroom app: open http://127.0.0.1:$(APP_PORT)/ in a browser (Ctrl-C stops it)"
+	$(VENV)/bin/voila app/classroom.ipynb --no-browser --port=$(APP_PORT) --Voila.ip=127.0.0.1
+
+# Headless Chromium for the browser tests (Debian's package; needs root or sudo)
+chromium:
+	@command -v chromium >/dev/null || command -v chromium-browser >/dev/null || \
+	  { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium; }
 
 clean:
 	rm -rf _build .pytest_cache .hypothesis

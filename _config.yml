@@ -4,7 +4,7 @@ author: "The bat-impact book contributors"
 copyright: "2026"
 logo: ""
 only_build_toc_files: true
-exclude_patterns: ["book/_ext", ".venv", "_build", "**/.ipynb_checkpoints", ".pytest_cache", "**/.pytest_cache", ".hypothesis", "tests", "benchmarks", "batlib", "README.md", "*.egg-info"]
+exclude_patterns: ["app", "book/_ext", ".venv", "_build", "**/.ipynb_checkpoints", ".pytest_cache", "**/.pytest_cache", ".hypothesis", "tests", "benchmarks", "batlib", "README.md", "*.egg-info"]
 
 execute:
   execute_notebooks: force

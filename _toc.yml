@@ -11,6 +11,7 @@ parts:
       - file: notebooks/03_dynamics
       - file: notebooks/04_loads
       - file: notebooks/05_stresses
+      - file: notebooks/interactive
   - caption: Checking the report
     chapters:
       - file: notebooks/errata

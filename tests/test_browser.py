@@ -1,0 +1,202 @@
+"""The rendered book and the classroom app, tested in headless Chromium.
+
+The book must have been built (``make book``; ``make test`` does it first).
+Chromium is Debian's package (``make chromium`` installs it), driven by
+Playwright's Python package pointed at that executable: a test tool's own
+browser download cannot work on these machines.  Screenshots of every page
+go to ``_build/screenshots``.
+"""
+
+import functools
+import http.server
+import os
+import shutil
+import socket
+import subprocess
+import sys
+import threading
+import time
+import urllib.request
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+HTML = ROOT / "_build" / "html"
+SHOTS = ROOT / "_build" / "screenshots"
+CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                 "--disable-background-networking", "--disable-component-update",
+                 "--disable-sync"]
+
+# page -> the Report Figures it must caption
+PAGES = {
+    "book/intro.html": [],
+    "book/nomenclature.html": [],
+    "notebooks/02_geometry.html": [2, 3],
+    "notebooks/03_dynamics.html": [4, 5],
+    "notebooks/04_loads.html": list(range(6, 18)),
+    "notebooks/05_stresses.html": list(range(18, 28)),
+    "notebooks/interactive.html": [],
+    "notebooks/errata.html": [],
+    "notebooks/verdict.html": [],
+    "book/bibliography.html": [],
+}
+
+
+def _chromium():
+    path = os.environ.get("CHROMIUM") or shutil.which("chromium") or shutil.which("chromium-browser")
+    if not path:
+        pytest.fail("Chromium not found: run `make chromium` (Debian's chromium package)")
+    return path
+
+
+def _free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture(scope="module")
+def book_url():
+    if not (HTML / "index.html").exists():
+        pytest.fail("the book is not built: run `make book` first (make test does)")
+    class Quiet(http.server.SimpleHTTPRequestHandler):
+        def log_message(self, *args):
+            pass
+
+    handler = functools.partial(Quiet, directory=str(HTML))
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", _free_port()), handler)
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    yield f"http://127.0.0.1:{server.server_address[1]}"
+    server.shutdown()
+
+
+@pytest.fixture(scope="module")
+def browser():
+    from playwright.sync_api import sync_playwright
+    with sync_playwright() as p:
+        b = p.chromium.launch(executable_path=_chromium(), args=CHROMIUM_ARGS)
+        yield b
+        b.close()
+
+
+def _open(browser, url, errors):
+    page = browser.new_page(viewport={"width": 1280, "height": 900})
+    page.on("console", lambda m: errors.append(f"console: {m.text}") if m.type == "error" else None)
+    page.on("pageerror", lambda e: errors.append(f"page error: {e}"))
+    page.on("requestfailed", lambda r: errors.append(f"request failed: {r.url}"))
+    page.goto(url)
+    page.wait_for_load_state("networkidle")
+    return page
+
+
+@pytest.mark.parametrize("path", list(PAGES))
+def test_book_page_renders(browser, book_url, path):
+    errors = []
+    page = _open(browser, f"{book_url}/{path}", errors)
+    # every image has loaded
+    page.evaluate("window.scrollTo(0, document.body.scrollHeight)")
+    page.wait_for_function("Array.from(document.images).every(i => i.complete)", timeout=20000)
+    broken = page.evaluate("Array.from(document.images).filter(i => i.naturalWidth === 0)"
+                           ".map(i => i.src)")
+    assert broken == [], f"images that did not load: {broken}"
+    # every equation has been typeset: no raw TeX delimiters outside code
+    if page.evaluate("!!document.querySelector('script[src*=\"mathjax\"]')"):
+        page.wait_for_function("window.MathJax && MathJax.startup && MathJax.startup.promise",
+                               timeout=20000)
+        page.evaluate("MathJax.startup.promise")
+    text = page.evaluate("""() => {
+        const main = document.querySelector('main') || document.body;
+        const copy = main.cloneNode(true);
+        copy.querySelectorAll('pre, code, script, style, .cell_output .output').forEach(e => e.remove());
+        return copy.textContent; }""")
+    for raw in ("$$", "\\(", "\\[", "\\begin{"):
+        assert raw not in text, f"untypeset TeX {raw!r} on {path}"
+    typeset = page.evaluate("document.querySelectorAll('mjx-container').length")
+    if path.startswith("notebooks/0"):
+        assert typeset > 5, "a chapter page must have typeset equations"
+    # every Report Figure the page should have is captioned
+    captions = page.evaluate("Array.from(document.querySelectorAll('figcaption'))"
+                             ".map(c => c.textContent)")
+    for n in PAGES[path]:
+        assert any(f"Report Figure {n}:" in c for c in captions), f"Report Figure {n} missing"
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    page.screenshot(path=str(SHOTS / (Path(path).stem + ".png")), full_page=True)
+    page.close()
+    assert errors == [], f"{path}: {errors}"
+
+
+def test_kernel_free_slider_changes_the_picture(browser, book_url):
+    errors = []
+    page = _open(browser, f"{book_url}/notebooks/interactive.html", errors)
+    for widget in ("#scrub-impact", "#scrub-omega"):
+        slider = page.locator(f"{widget} input[type=range]")
+        canvas = page.locator(f"{widget} canvas")
+        label = page.locator(f"{widget} .batscrub-value")
+        before_img = canvas.evaluate("c => c.toDataURL()")
+        before_text = label.text_content()
+        slider.focus()
+        for _ in range(6):
+            page.keyboard.press("ArrowRight")
+        after_img = canvas.evaluate("c => c.toDataURL()")
+        after_text = label.text_content()
+        assert after_text != before_text, f"{widget}: the label did not change"
+        assert after_img != before_img, f"{widget}: the picture did not change"
+        assert "a = " in after_text or "omega = " in after_text
+    size = (HTML / "notebooks" / "interactive.html").stat().st_size
+    assert size < 1_000_000, f"interactive page too heavy: {size} bytes"
+    page.close()
+    assert errors == []
+
+
+@pytest.fixture(scope="module")
+def app_url():
+    port = _free_port()
+    voila = Path(sys.executable).with_name("voila")
+    proc = subprocess.Popen([str(voila), str(ROOT / "app" / "classroom.ipynb"), "--no-browser",
+                             f"--port={port}", "--Voila.ip=127.0.0.1"],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, cwd=ROOT)
+    url = f"http://127.0.0.1:{port}/"
+    deadline = time.time() + 60
+    while time.time() < deadline:
+        try:
+            urllib.request.urlopen(url, timeout=2)
+            break
+        except OSError:
+            if proc.poll() is not None:
+                pytest.fail(f"voila exited: {proc.stdout.read().decode()[-2000:]}")
+            time.sleep(0.5)
+    else:
+        proc.kill()
+        pytest.fail("voila did not start within 60 s")
+    yield url
+    proc.terminate()
+    try:
+        proc.wait(timeout=10)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+
+
+def test_classroom_app_responds_to_a_slider(browser, app_url):
+    page = browser.new_page(viewport={"width": 1300, "height": 1000})
+    page.goto(app_url, timeout=90000)
+    page.wait_for_selector(".bat-numbers", timeout=90000)
+    page.wait_for_selector(".widget-output img", timeout=90000)
+    numbers_before = page.inner_text(".bat-numbers")
+    plot_before = page.get_attribute(".widget-output img", "src")
+    assert "exit speed" in numbers_before and "mph" in numbers_before
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    page.screenshot(path=str(SHOTS / "classroom-app.png"), full_page=True)
+    handle = page.locator(".widget-slider .noUi-handle").first      # impact point a
+    handle.focus()
+    for _ in range(20):
+        page.keyboard.press("ArrowRight")
+    page.wait_for_function(
+        "before => document.querySelector('.bat-numbers').innerText !== before",
+        arg=numbers_before, timeout=30000)
+    page.wait_for_function(
+        "before => document.querySelector('.widget-output img').src !== before",
+        arg=plot_before, timeout=30000)
+    assert page.inner_text(".bat-numbers") != numbers_before
+    page.close()
