@@ -1,0 +1,68 @@
+"""Small helpers the chapter notebooks share (display and glue, not physics).
+
+Examples
+--------
+>>> from batlib.notebook import analyze_defaults, PROFILE_COLORS
+>>> analyze_defaults()["v_ball"], PROFILE_COLORS["optimized"]
+(-1584.0, 'tab:red')
+"""
+
+from __future__ import annotations
+
+import inspect
+
+#: One colour per report profile, used in every chapter's figures.
+PROFILE_COLORS = {"uniform": "tab:gray", "profile1": "tab:blue", "optimized": "tab:red",
+                  "profile2": "tab:green"}
+
+#: The collision inputs whose defaults the chapters quote.
+DEFAULT_INPUTS = ("e", "omega", "v_ball", "d", "ball_weight", "impact_time")
+
+
+def analyze_defaults(names=DEFAULT_INPUTS):
+    """The default values of :func:`batlib.analyze`'s inputs, by name.
+
+    The chapters take their inputs from here rather than retyping them, so a
+    change of a default changes every number the book shows (and nbval
+    notices).
+
+    Parameters
+    ----------
+    names : sequence of str, optional
+        Which parameters.
+
+    Returns
+    -------
+    dict
+        Parameter name to default value (units as in :func:`batlib.analyze`).
+    """
+    from .analysis import analyze
+    params = inspect.signature(analyze).parameters
+    return {k: params[k].default for k in names}
+
+
+def plot_style():
+    """Set the matplotlib style the chapters share."""
+    import matplotlib.pyplot as plt
+    plt.rcParams.update({"figure.dpi": 110, "axes.grid": True, "grid.alpha": 0.3,
+                         "font.size": 10})
+
+
+def glue_number(name, value):
+    """Glue a number for the text with myst-nb, as a plain float.
+
+    A plain float formats cleanly with ``{glue:text}`name:.2f```; a numpy
+    scalar's repr would not.
+    """
+    from myst_nb import glue
+    glue(name, float(value), display=False)
+
+
+def show_table(styler, uid):
+    """Display a pandas Styler as HTML with a fixed id.
+
+    The fixed id keeps the stored output identical from run to run, so nbval
+    can compare it.
+    """
+    from IPython.display import HTML, display
+    display(HTML(styler.set_uuid(uid).to_html()))
