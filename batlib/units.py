@@ -116,10 +116,32 @@ def inertia_to_oz_in2(inertia):
 
 
 def mph_to_in_per_s(speed):
-    """Convert a speed from mph to in/s (90 mph = 1584 in/s)."""
+    """Convert a speed from mph to in/s (90 mph = 1584 in/s).
+
+    Parameters
+    ----------
+    speed : float or array_like
+        Speed in miles per hour.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Speed in inches per second.
+    """
     return speed * IN_PER_S_PER_MPH
 
 
 def in_per_s_to_mph(speed):
-    """Convert a speed from in/s to mph."""
+    """Convert a speed from in/s to mph.
+
+    Parameters
+    ----------
+    speed : float or array_like
+        Speed in inches per second.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Speed in miles per hour.
+    """
     return speed / IN_PER_S_PER_MPH
