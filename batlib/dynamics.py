@@ -219,7 +219,7 @@ def exit_velocity_as_printed(bat, a, *, e=0.5, omega=50.0, v_ball=-1584.0, d=2.5
 
 
 def sweet_spot(bat, *, omega=50.0, v_ball=-1584.0, d=2.5, ball_mass):
-    """Impact point of greatest exit speed, and that speed (closed form).
+    """Impact point of greatest exit speed (closed form).
 
     With ``u = a - x_c`` the exit velocity is
     ``v' = v + (1 + e)(B + omega u) / (k + c u**2)``, ``B = (d + x_c) omega - v``,

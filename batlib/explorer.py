@@ -57,11 +57,16 @@ class FastRedraw:
 
     def png(self):
         """The current picture as PNG bytes."""
-        from PIL import Image
-        buf = io.BytesIO()
-        rgba = np.asarray(self.fig.canvas.buffer_rgba())
-        Image.fromarray(rgba).save(buf, format="png", compress_level=1)
-        return buf.getvalue()
+        return canvas_png(self.fig)
+
+
+def canvas_png(fig):
+    """PNG bytes of what ``fig``'s Agg canvas currently holds (no redraw)."""
+    from PIL import Image
+    buf = io.BytesIO()
+    Image.fromarray(np.asarray(fig.canvas.buffer_rgba())).save(buf, format="png",
+                                                              compress_level=1)
+    return buf.getvalue()
 
 
 def live_figure(fig, update, controls):

@@ -18,7 +18,6 @@ machines).  Goal: the fast path under 40 ms per update and at least 3x faster
 than rebuilding.
 """
 
-import io
 import statistics
 import time
 
@@ -29,7 +28,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 import batlib  # noqa: E402
-from batlib.explorer import FastRedraw  # noqa: E402
+from batlib.explorer import FastRedraw, canvas_png  # noqa: E402
 
 A_LINE = np.linspace(0.5, 33.0, 131)
 X = batlib.stations()
@@ -74,14 +73,8 @@ def rebuild_update(a, png):
     marker.set_data([a], [np.interp(a, A_LINE, v)])
     fig.canvas.draw()
     if png:
-        encode(fig)
+        canvas_png(fig)
     plt.close(fig)
-
-
-def encode(fig):
-    from PIL import Image
-    Image.fromarray(np.asarray(fig.canvas.buffer_rgba())).save(io.BytesIO(), format="png",
-                                                             compress_level=1)
 
 
 def median_ms(fn, repeat=3):
