@@ -5,8 +5,8 @@ interface :mod:`batlib._stepping` uses:
 
 * ``advance(X)``: the free map over one step ``dt`` (force zero); the force's
   part is ``- F push`` and the compression's change per unit force ``c``;
-* ``step_loss(X, X_new, F, stepping)``: the work of the wood's damping and of
-  the hands' dashpots in each of many steps at once;
+* ``step_loss(states, stepped, F, stepping)``: the work of the wood's damping
+  and of the hands' dashpots in each of many steps at once;
 * ``free(X, n, stride)``: the free motion at ``n`` samples ``stride`` steps
   apart, in closed form, vectorised over the sample times, and
   ``free_gap(X, n, stride, phi)`` its compression alone (to find a
@@ -79,18 +79,21 @@ class FreeStepper:
     def advance(self, X):
         return self.P1 * X + self.P2 * X[:, ::-1]
 
-    def step_loss(self, X, X_new, F, stepping):
-        """Damping's work in steps from ``X`` to ``X_new`` (B, T, 2, K+1): trapezoidal
-        where a contact was stepped (as the stepper always has), the exact energy drop
-        where free; the hands' (none).  Returns two (B, T) arrays, in·lbf."""
+    def step_loss(self, states, stepped, F, stepping, counted):
+        """Damping's work in the steps into samples ``stepped`` of ``states`` (B, T, 2, K+1),
+        each from the sample before it, under the forces ``F`` (B, S), summed over the steps
+        ``counted`` (B, S) bool: trapezoidal where a contact was stepped (as the stepper always
+        has), the exact energy drop where free; the hands' (none).  Two (B,) arrays, in·lbf."""
         m = self.model
-        zero = np.zeros(F.shape)
+        zero = np.zeros(F.shape[0])
         if m.loss <= 0:
             return zero, zero
         K = m.K
-        vbar2 = 0.5 * (X[..., 1, 2:K] ** 2 + X_new[..., 1, 2:K] ** 2)
-        trap = self.dt * (m.loss * m.freq[2:K] * vbar2).sum(axis=-1)
-        return np.where(stepping, trap, m.vibration(X) - m.vibration(X_new)), zero
+        v2 = (states[..., 1, 2:K] ** 2 * (m.loss * m.freq[2:K])).sum(axis=-1)   # (B, T)
+        trap = 0.5 * self.dt * (v2[:, stepped - 1] + v2[:, stepped])
+        e = m.vibration(states)
+        work = np.where(stepping, trap, e[:, stepped - 1] - e[:, stepped])
+        return np.where(counted, work, 0.0).sum(axis=1), zero
 
     def free(self, X, n, stride):
         """Free motion at n samples, every ``stride`` steps after ``X``: (B, n, 2, K+1)."""
@@ -206,18 +209,30 @@ class GrippedStepper:
         B = X.shape[0]
         return (X.reshape(B, -1) @ self.Phi.T).reshape(X.shape)
 
-    def step_loss(self, X, X_new, F, stepping):
-        """Exact work of the wood's damping and of the hands' dashpots in steps from
-        ``X`` (B, T, 2, N+1) under the forces ``F`` (B, T): two (B, T) arrays, in·lbf."""
-        Y = X.reshape(X.shape[:2] + (-1,))
+    def step_loss(self, states, stepped, F, stepping, counted):
+        """Exact work of the wood's damping and of the hands' dashpots in the steps into
+        samples ``stepped`` of ``states`` (B, T, 2, N+1), each from the sample before it,
+        under the forces ``F`` (B, S), summed over the steps ``counted`` (B, S) bool: two
+        (B,) arrays, in·lbf.
+
+        A step's work is ``y W y - 2 F y.g + F^2 s`` in its start state ``y``; the
+        quadratic forms are evaluated once per sample, all samples as one matrix.
+        """
+        B, T = states.shape[:2]
+        Y = states.reshape(B * T, -1)
+        start = stepped - 1
+        wF = np.where(counted, F, 0.0)
+        F2 = (wF * F).sum(axis=1)
         out = []
         for form in self.forms:
             if form is None:
-                out.append(np.zeros(F.shape))
+                out.append(np.zeros(B))
                 continue
             Wyy, g, s = form
-            out.append(((Y @ Wyy) * Y).sum(axis=-1) - 2.0 * F * (Y * g[:, None]).sum(axis=-1)
-                       + F * F * s[:, None])
+            quad = np.einsum("ti,ti->t", Y @ Wyy, Y).reshape(B, T)[:, start]
+            cross = np.einsum("bti,bi->bt", states.reshape(B, T, -1), g)[:, start]
+            out.append(np.where(counted, quad, 0.0).sum(axis=1) - 2.0 * (wF * cross).sum(axis=1)
+                       + F2 * s)
         return tuple(out)
 
     def _maps(self, stride):

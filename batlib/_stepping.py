@@ -18,7 +18,8 @@ each member's own bookkeeping, so that each gets what it gets alone:
   it steps again from its last free sample before the touch.
 
 The dampers' work in the stepped samples is summed after the stepping, all
-steps at once (it depends only on each step's start state and force).
+steps at once (it depends only on each step's start state and force), to
+each member's last own sample: only the totals are kept.
 
 The first contact's duration is each member's ``contact_time``; a later
 touch is reported as ``recontact`` (its time), never folded into it.
@@ -46,18 +47,28 @@ class ForceLaw:
         unloads along its branch; with no compression yet (``um`` = 0) and
         ``u1`` <= 0 there is neither work nor force.
         """
+        return self._at(u1, self._start(u0, um))
+
+    def _start(self, u0, um):
+        """What the work from ``u0`` depends on apart from ``u1``: fixed within a step."""
         k, a, b, e2 = self.k, self.a, self.b, self.e2
-        up = np.maximum(u1, 0.0)
         has = um > 0.0
         ums = np.where(has, um, 1.0)
         wm = np.where(has, k * ums ** (a + 1.0) / (a + 1.0), 0.0)
         s0 = np.where(has & (u0 > 0.0), e2 * wm * (np.maximum(u0, 0.0) / ums) ** (b + 1.0), 0.0)
+        return has, um, ums, wm, e2 * wm, s0, k * ums**a
+
+    def _at(self, u1, start):
+        """Work and force at ``u1`` from a step's start (:meth:`_start`)."""
+        k, a, b = self.k, self.a, self.b
+        has, um, ums, wm, e2wm, s0, kuma = start
+        up = np.maximum(u1, 0.0)
         pa = up**a
-        work_load = e2 * wm - s0 + (k * pa * up / (a + 1.0) - wm)
+        work_load = e2wm - s0 + (k * pa * up / (a + 1.0) - wm)
         r1 = up / ums
         pb = r1**b
-        work_unload = np.where(has, e2 * wm * pb * r1 - s0, 0.0)
-        force_unload = np.where(has, k * ums**a * pb, 0.0)
+        work_unload = np.where(has, e2wm * pb * r1 - s0, 0.0)
+        force_unload = np.where(has, kuma * pb, 0.0)
         load = u1 > um
         return np.where(load, work_load, work_unload), np.where(load, k * pa, force_unload)
 
@@ -67,7 +78,7 @@ class ForceLaw:
         ``P`` is the ball's work function along its branch; the right side
         falls as ``F`` rises, so each member's root is unique and lies in
         ``[0, force at max(u0, u_free)]``: a Newton iteration kept inside
-        that bracket (bisection when it would leave it), each member stopping
+        that bracket (bisection when it would leave it), each member frozen
         where it converges, so that it gets the answer it would get alone.
         Arrays of members in, an array of forces (lbf) out; zero where no
         contact is possible in the step.
@@ -76,34 +87,35 @@ class ForceLaw:
         live = ~((u0 <= 0.0) & (u_free <= 0.0))  # no contact possible in this step: zero
         if not live.any():
             return f
-        u0, um, u_free, c, guess = u0[live], um[live], u_free[live], c[live], guess[live]
+        if not live.all():
+            u0, um, u_free, c, guess = u0[live], um[live], u_free[live], c[live], guess[live]
         top = np.maximum(u0, u_free)
-        hi = self.work_and_force(top, top, np.maximum(um, top))[1] * (1 + 1e-9) + 1e-9
+        top_m = np.maximum(um, top)
+        hi = np.where(top_m > 0.0, self.k * np.where(top_m > 0.0, top_m, 1.0) ** self.a
+                      * (np.maximum(top, 0.0) / np.where(top_m > 0.0, top_m, 1.0)) ** self.b,
+                      0.0) * (1 + 1e-9) + 1e-9                 # the force at top, unloading
         lo = np.zeros(top.shape)
         x = np.minimum(np.maximum(guess, lo), hi)
-        todo = np.arange(x.size)
+        start = self._start(u0, um)
+        done = np.zeros(x.shape, bool)
         for _ in range(60):
-            xs = x[todo]
-            u1 = u_free[todo] + c[todo] * xs
-            du = u1 - u0[todo]
-            work, force = self.work_and_force(u0[todo], u1, um[todo])
+            u1 = u_free + c * x
+            du = u1 - u0
+            work, force = self._at(u1, start)
             small = np.abs(du) < 1e-12
             dus = np.where(small, 1.0, du)
             dg = np.where(small, force, work / dus)
             slope = np.where(small, 0.0, (force - dg) / dus)
-            res = xs - dg
-            his = hi[todo]
-            conv = np.abs(res) <= 1e-11 * his
-            if conv.all():
+            res = x - dg
+            done |= np.abs(res) <= 1e-11 * hi
+            if done.all():
                 break
-            go = ~conv
-            t, xs, res, slope = todo[go], xs[go], res[go], slope[go]
-            los = np.where(res < 0.0, xs, lo[t])
-            his = np.where(res < 0.0, hi[t], xs)
-            lo[t], hi[t] = los, his
-            newton = xs - res / (1.0 - c[t] * slope)
-            x[t] = np.where((los < newton) & (newton < his), newton, 0.5 * (los + his))
-            todo = t
+            go = ~done
+            below = res < 0.0
+            lo = np.where(go & below, x, lo)
+            hi = np.where(go & ~below, x, hi)
+            newton = x - res / (1.0 - c * slope)
+            x = np.where(go, np.where((lo < newton) & (newton < hi), newton, 0.5 * (lo + hi)), x)
         f[live] = x
         return f
 
@@ -121,20 +133,21 @@ class History:
     forces: np.ndarray      # (B, T) lbf
     own: np.ndarray         # (B, T) bool
     last: np.ndarray        # (B,) int
-    loss_wood: np.ndarray   # (B, T) cumulative, in·lbf
-    loss_hands: np.ndarray  # (B, T)
+    loss_wood: np.ndarray | None   # (B,) the wood's damping's work to the last own sample, in·lbf
+    loss_hands: np.ndarray | None  # (B,) the hands' dashpots' work to the same
     contact_time: np.ndarray  # (B,) s
     recontact: np.ndarray   # (B,) s, NaN if none
     peak: np.ndarray        # (B,) lbf
     um: np.ndarray          # (B,) largest compression, in
 
 
-def run(stepper, law, phi, X, dt, max_steps, stride, step_free=False):
+def run(stepper, law, phi, X, dt, max_steps, stride, step_free=False, losses=True):
     """Step and sample every member from state ``X`` to ``max_steps`` (see module).
 
     ``step_free`` steps the free phase too (the exact one-step map applied
     step by step, sampled every step) instead of its closed form: the
-    reference the closed form is checked against.
+    reference the closed form is checked against.  ``losses=False`` leaves the
+    dampers' work out (``loss_wood`` and ``loss_hands`` None).
 
     The states of all members advance together (one product per step); the
     force of every member in or near contact is solved at once, each member's
@@ -242,11 +255,11 @@ def run(stepper, law, phi, X, dt, max_steps, stride, step_free=False):
             hold = int(at[first_hit.min()])
         if keep > 0:
             free = stepper.free(X, keep, s)                             # (B, keep, 2, K+1)
-            dw, dh = stepper.free_loss(X, free, s)
             sl = slice(i + 1, i + 1 + keep)
             states[:, sl] = free
             owns[:, sl] = on_own[:, :keep]
-            dw_free[:, sl], dh_free[:, sl] = dw, dh
+            if losses:
+                dw_free[:, sl], dh_free[:, sl] = stepper.free_loss(X, free, s)
             steps[sl] = at[:keep]
             i += keep
             X = free[:, keep - 1]
@@ -260,18 +273,22 @@ def run(stepper, law, phi, X, dt, max_steps, stride, step_free=False):
     T = i + 1
     steps = steps[:T]
     states, forces, own = states[:, :T], forces[:, :T], owns[:, :T]
-    # the dampers' work: per step where stepped (all at once), per sample where closed-form
-    dw, dh = dw_free[:, :T], dh_free[:, :T]
-    stepped = np.flatnonzero(by_step[:T])
-    sw, sh = stepper.step_loss(states[:, stepped - 1], states[:, stepped], forces[:, stepped],
-                               was_stepping[:, stepped])
-    dw[:, stepped], dh[:, stepped] = sw, sh
     for b, s0, s1 in retro:
         own[b, (steps >= s0) & (steps < s1)] = True
     last = own.shape[1] - 1 - np.argmax(own[:, ::-1], axis=1)
+    # the dampers' work to each member's last own sample: the stepped steps summed at
+    # once, the closed-form stretches as they came
+    loss_wood = loss_hands = None
+    if losses:
+        counted = np.arange(T)[None, :] <= last[:, None]
+        stepped = np.flatnonzero(by_step[:T])
+        sw, sh = stepper.step_loss(states, stepped, forces[:, stepped], was_stepping[:, stepped],
+                                   counted[:, stepped])
+        loss_wood = sw + np.where(counted, dw_free[:, :T], 0.0).sum(axis=1)
+        loss_hands = sh + np.where(counted, dh_free[:, :T], 0.0).sum(axis=1)
     t_arr = steps * dt
     contact = np.where(np.isnan(t_leave), t_arr[last], t_leave)
     return History(t=t_arr, states=states, forces=forces, own=own, last=last,
-                   loss_wood=np.cumsum(dw, axis=1), loss_hands=np.cumsum(dh, axis=1),
+                   loss_wood=loss_wood, loss_hands=loss_hands,
                    contact_time=contact, recontact=recontact.copy(), peak=peak.copy(),
                    um=um.copy())

@@ -182,8 +182,8 @@ class FlexibleImpact:
         psi.
     time_of_max : numpy.ndarray (S, n)
         When that largest value occurs, s after first contact.
-    energy : EnergySplit
-        The energy balance, in·lbf.
+    energy : EnergySplit or None
+        The energy balance, in·lbf; None when solved with ``energy=False``.
     t : numpy.ndarray (T,) or None
         History times, s.
     force : numpy.ndarray (S, T) or None
@@ -224,7 +224,7 @@ class FlexibleImpact:
     radius: np.ndarray
     stress_envelope: np.ndarray
     time_of_max: np.ndarray
-    energy: EnergySplit
+    energy: EnergySplit | None
     t: np.ndarray | None
     force: np.ndarray | None
     moment: np.ndarray | None
@@ -302,7 +302,8 @@ def flexible_impact(profile, a, *, ball=None, v_ball=REPORT_INPUTS["v_ball"],
                     youngs_modulus=SUGAR_MAPLE.modulus_of_elasticity, shear_modulus=None,
                     wood_density=REPORT_INPUTS["wood_density"], shear_coefficient=None,
                     n_modes=20, n_elements=200, duration=0.005, damping=0.0, history=None,
-                    grip=None, steps_per_contact=_STEPS_PER_CONTACT, contact_width=0.0):
+                    grip=None, steps_per_contact=_STEPS_PER_CONTACT, contact_width=0.0,
+                    energy=True):
     """A swinging, flexible bat struck by a hysteretic ball.
 
     Parameters
@@ -373,6 +374,11 @@ def flexible_impact(profile, a, *, ball=None, v_ball=REPORT_INPUTS["v_ball"],
         Width of the ball's contact patch along the bat, in, in
         [0, L): the force is spread evenly over it (clipped to the bat) and
         the compression is the patch's mean deflection.  Default 0, a point.
+    energy : bool, optional
+        Compute the energy split (default True).  False leaves ``energy``
+        None and skips the dampers' work, about a quarter of a held sweep's
+        time: for a sweep whose stresses are all that is wanted
+        (:func:`batlib.envelope_table`).
 
     Returns
     -------
@@ -436,7 +442,8 @@ def flexible_impact(profile, a, *, ball=None, v_ball=REPORT_INPUTS["v_ball"],
     dt = ball_on_wall(ball, fastest).contact_time / steps
     stride = max(1, int(round(_FREE_STEP / dt)))
     hist = _stepping.run(model.stepper(dt, phi), _stepping.ForceLaw(ball), phi, X0, dt,
-                         int(np.ceil(duration / dt)), stride, step_free=_STEP_FREE_PHASE)
+                         int(np.ceil(duration / dt)), stride, step_free=_STEP_FREE_PHASE,
+                         losses=bool(energy))
     return _results(model, hist, phi, E, ball, vb, frame, omega, d, shape, history, grip,
                     np.array(a), dt)
 
@@ -477,13 +484,17 @@ def _results(model, hist, phi, E, ball, vb, frame, omega, d, shape, history, gri
     sigma_hist = [] if history else None
     rows = max(1, _MEMORY_CHUNK // (n * T))
     for s in range(0, B, rows):
-        sig = hist.states[s:s + rows, :, 0, :K] @ sigma_shape.T                 # (b, T, n)
-        mine = np.abs(sig) if width == T and np.all(counts[s:s + rows] == T) else \
-            np.take_along_axis(np.abs(sig), idx[s:s + rows, :, None], axis=1)
+        eta = np.ascontiguousarray(hist.states[s:s + rows, :, 0, :K])           # (b, T, K)
+        b = eta.shape[0]
+        # one product, time last: the maximum over time then runs along memory
+        sig = (sigma_shape @ eta.reshape(-1, K).T).reshape(n, b, T)             # (n, b, T)
+        mine = np.abs(sig, out=None if history else sig)
+        if not (width == T and np.all(counts[s:s + rows] == T)):
+            mine = np.take_along_axis(mine, idx[None, s:s + rows], axis=2)
         env[s:s + rows], when[s:s + rows] = _refined_max(mine, t_own[s:s + rows],
                                                          counts[s:s + rows])
         if history:
-            sigma_hist.append(sig)
+            sigma_hist.append(sig.transpose(1, 2, 0))                          # (b, T, n)
 
     # energies (in·lbf) and results at each member's own last sample
     pick = np.arange(B)
@@ -499,13 +510,13 @@ def _results(model, hist, phi, E, ball, vb, frame, omega, d, shape, history, gri
     X0_energy = 0.5 * m_b * (vb - frame) ** 2
     if grip is None:
         X0_energy = X0_energy + 0.5 * (_modal.swing_rates(system, omega, d) ** 2).sum()
-    energy = EnergySplit(
+    energy = None if hist.loss_wood is None else EnergySplit(
         initial=S(X0_energy), ball=S(0.5 * m_b * (y_dot - frame) ** 2), bat_rigid=S(rigid_ke),
         vibration=S(vibration),
         ball_loss=S((1.0 - ball.restitution**2) * ball.loading_work(hist.um)),
-        damping=S(hist.loss_wood[pick, hist.last]),
+        damping=S(hist.loss_wood),
         ball_stored=S(ball.stored_energy(np.maximum(u, 0.0), hist.um)),
-        hands=S(hands), hand_loss=S(hist.loss_hands[pick, hist.last]))
+        hands=S(hands), hand_loss=S(hist.loss_hands))
     eta, eta_dot = model.bat_coordinates(X, t_end, omega, d)
     # the state at the end of the step in which the ball first leaves (each member's own)
     after = hist.own & (hist.t[None, :] >= hist.contact_time[:, None] - 1e-15)
@@ -534,17 +545,19 @@ def _results(model, hist, phi, E, ball, vb, frame, omega, d, shape, history, gri
 
 
 def _refined_max(values, t, count):
-    """Largest value along axis 1 and its time, refined by a parabola through the
-    sampled maximum and its two neighbours (exact for a parabolic peak).
+    """Largest value along the last axis and its time, refined by a parabola through
+    the sampled maximum and its two neighbours (exact for a parabolic peak).
 
-    ``values`` (B, T, n), ``t`` (B, T) the member's own sample times, ``count``
-    (B,) how many of them are its own (the rest repeat its last).
+    ``values`` (n, B, T), ``t`` (B, T) the member's own sample times, ``count``
+    (B,) how many of them are its own (the rest repeat its last).  Returns the
+    largest values and their times, (B, n) each.
     """
-    i = values.argmax(axis=1)
-    j = np.clip(i, 1, np.maximum(count - 2, 1)[:, None])
-    take = lambda k: np.take_along_axis(values, k[:, None, :], axis=1)[:, 0]  # noqa: E731
+    i = values.argmax(axis=2)                                          # (n, B)
+    j = np.clip(i, 1, np.maximum(count - 2, 1)[None, :])
+    member = np.arange(values.shape[1])[None, :]
+    take = lambda k: np.take_along_axis(values, k[..., None], axis=2)[..., 0]  # noqa: E731
     y0, y1, y2 = take(j - 1), take(j), take(j + 1)
-    t0, t1, t2 = (np.take_along_axis(t, k, axis=1) for k in (j - 1, j, j + 1))
+    t0, t1, t2 = (t[member, k] for k in (j - 1, j, j + 1))
     # parabola through the three points: vertex where its slope vanishes
     d01, d12 = (y1 - y0) / (t1 - t0), (y2 - y1) / (t2 - t1)
     curv = (d12 - d01) / (t2 - t0)
@@ -553,4 +566,4 @@ def _refined_max(values, t, count):
     tv = np.clip(0.5 * (t0 + t1) - d01 / (2.0 * safe), t0, t2)
     yv = y1 + d01 * (tv - t1) + curv * (tv - t0) * (tv - t1)
     best = np.where(interior, np.maximum(yv, y1), take(i))
-    return best, np.where(interior, tv, np.take_along_axis(t, i, axis=1))
+    return best.T, np.where(interior, tv, t[member, i]).T
