@@ -14,6 +14,9 @@ PYTHON ?= $(shell command -v python3.11 || command -v python3)
 # kernel, made a held-bat sweep about 3x slower (measured). Set them to override.
 export OPENBLAS_NUM_THREADS ?= 1
 export OMP_NUM_THREADS ?= 1
+# Envelope tables solved once per make test and shared by the processes that need
+# the same one (batlib/_disk_cache.py: keyed on every input and on batlib's code)
+export BATLIB_CACHE ?= $(CURDIR)/_build/batlib-cache
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
@@ -47,7 +50,7 @@ book: $(STAMP)
 # folder, no execution); the tests marked `book` (the browser tests,
 # both editions' pages) read the built books, so they run last.
 NB_RUN := _build/nbval-run
-XDIST  ?= -n 2 --dist loadfile
+XDIST  ?= -n 2 --dist loadfile --no-loadscope-reorder   # the longest files first (tests/nbval_extras.py)
 # The tests that read the built book run in one process.  On two workers
 # (XDIST_BOOK="-n 2 --dist loadgroup": each page's checks, and the classroom
 # app's, grouped on one worker) the phase took 200-240 s against 330 s, but the
@@ -58,7 +61,7 @@ XDIST_BOOK ?=
 
 test: $(STAMP) chromium
 	$(PY) book/execution_cache.py check
-	rm -rf $(NB_RUN)
+	rm -rf $(NB_RUN) $(BATLIB_CACHE)
 	$(PY) -m pytest $(XDIST) --nbval-record=$(NB_RUN) -m "not book and not student"
 	$(PY) book/execution_cache.py import $(NB_RUN)
 	$(PY) book/student.py > _build/student.log 2>&1 & student=$$!; \

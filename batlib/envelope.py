@@ -10,7 +10,9 @@ the section where it falls, the time it takes to get there and the
 collision efficiency, and interpolates them: linearly in ``a``, in
 log(stress) against log(V), and log-log in the stiffness factor.  A speed
 outside the table is extrapolated by the nearest power law.  Tables are
-cached by bat, wood, hands, damping, game and options.
+cached by bat, wood, hands, damping, game and options, in memory and, when
+``BATLIB_CACHE`` names a folder, on disk across processes, keyed also on
+batlib's code (:mod:`batlib._disk_cache`).
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ import hashlib
 
 import numpy as np
 
+from . import _disk_cache
 from . import _validation as _v
 from .breakage import DEFAULT_DAMPING, DEFAULT_GRIP
 from .flexible import flexible_impact
@@ -241,7 +244,8 @@ def envelope_table(profile, *, wood="sugar maple", grip=DEFAULT_GRIP, damping=DE
         which to solve; default ``(1.0,)``, the wood's own.
     **flexible_options
         Passed to :func:`batlib.flexible_impact` (``n_modes``, ``duration``,
-        ...); ``v_ball``, ``omega``, ``d`` are fixed by the set-up.
+        ...); ``v_ball``, ``omega``, ``d``, ``history`` and ``energy`` are fixed
+        by the set-up.
 
     Returns
     -------
@@ -272,7 +276,7 @@ def envelope_table(profile, *, wood="sugar maple", grip=DEFAULT_GRIP, damping=DE
     k = _v.as_float_array("stiffness", stiffness).ravel()
     if k.size < 1 or np.any(k <= 0) or np.any(np.diff(k) <= 0) or not np.any(k == 1.0):
         raise ValueError(f"stiffness must be positive, increasing factors including 1, got {stiffness!r}")
-    fixed = sorted({"v_ball", "omega", "d", "history"} & set(flexible_options))
+    fixed = sorted({"v_ball", "omega", "d", "history", "energy"} & set(flexible_options))
     if fixed:
         raise TypeError(f"envelope_table fixes {', '.join(fixed)} (a bat at rest struck at the "
                         "relative speed)")
@@ -281,6 +285,18 @@ def envelope_table(profile, *, wood="sugar maple", grip=DEFAULT_GRIP, damping=DE
            tuple(sorted(flexible_options.items())))
     if key in _CACHE:
         return _CACHE[key]
+    # on disk: the profile by its class, length and radius at 2,049 points, every other input as given
+    xs = np.linspace(0.0, prof.length, 2049)
+    disk_key = ("envelope_table", type(prof).__qualname__, float(prof.length),
+                np.asarray(prof.radius(xs), float).tobytes()) + key[1:]
+    stored = _disk_cache.load("envelope", disk_key)
+    if stored is not None:
+        table = EnvelopeTable(a=stored["a"], speed=stored["speed"], stress=stored["stress"],
+                              section=stored["section"], efficiency=stored["efficiency"],
+                              length=float(stored["length"]), wood=w, grip=grip, damping=damping,
+                              stiffness=k, stress_by_stiffness=stored["stress_by_stiffness"],
+                              peak_time=stored["peak_time"])
+        return _remember(key, table)
     a = np.linspace(lo, hi, n_points)
     A, V = np.meshgrid(a, v, indexing="ij")
     options = dict(youngs_modulus=w.modulus_of_elasticity, shear_modulus=w.shear_modulus,
@@ -291,7 +307,7 @@ def envelope_table(profile, *, wood="sugar maple", grip=DEFAULT_GRIP, damping=DE
         scaled = dict(options, youngs_modulus=factor * options["youngs_modulus"],
                       shear_modulus=factor * options["shear_modulus"])
         r = flexible_impact(prof, A.ravel(), v_ball=-mph_to_in_per_s(V.ravel()), omega=0.0, d=0.0,
-                            history=False, **scaled)
+                            history=False, energy=False, **scaled)
         env = r.stress_envelope
         j = env.argmax(axis=1)
         rows = np.arange(env.shape[0])
@@ -304,6 +320,13 @@ def envelope_table(profile, *, wood="sugar maple", grip=DEFAULT_GRIP, damping=DE
                           length=float(prof.length), wood=w, grip=grip, damping=damping,
                           stiffness=k, stress_by_stiffness=np.stack(peaks, axis=-1),
                           peak_time=np.maximum(nominal[3], 1e-7))
+    _disk_cache.store("envelope", disk_key, {
+        name: np.asarray(getattr(table, name)) for name in
+        ("a", "speed", "stress", "section", "efficiency", "length", "stress_by_stiffness", "peak_time")})
+    return _remember(key, table)
+
+
+def _remember(key, table):
     if len(_CACHE) >= _CACHE_SIZE:
         _CACHE.pop(next(iter(_CACHE)))
     _CACHE[key] = table
