@@ -96,6 +96,21 @@ def pytest_addoption(parser):
         help="write each notebook as nbval ran it to DIR (for the book's execution cache)")
 
 
+#: The files that take longest (a fresh clone's run, two workers), longest first: handed
+#: out first so that the two workers finish together (``make test`` passes
+#: ``--no-loadscope-reorder``: xdist would otherwise order the files by their count of
+#: tests).  A file not listed follows in collection order; a stale list only costs time.
+LONGEST_FIRST = ("notebooks/08_field.ipynb", "notebooks/07_breakage.ipynb", "notebooks/05_stresses.ipynb",
+                 "tests/test_field.py", "notebooks/04_loads.ipynb", "tests/test_grip.py",
+                 "notebooks/verdict.ipynb", "notebooks/06_flexible.ipynb", "notebooks/03_dynamics.ipynb",
+                 "tests/test_breakage.py", "notebooks/02_geometry.ipynb", "tests/test_diagnosis.py")
+
+
+def pytest_collection_modifyitems(session, config, items):
+    rank = {name: i for i, name in enumerate(LONGEST_FIRST)}
+    items.sort(key=lambda item: rank.get(item.nodeid.split("::")[0], len(rank)))
+
+
 def pytest_configure(config):
     if IPyNbCell is None:
         return
