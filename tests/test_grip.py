@@ -274,6 +274,21 @@ def test_every_member_of_a_sweep_gets_what_it_gets_alone(grip):
             assert float(one.recontact) > float(one.contact_time)
 
 
+@pytest.mark.parametrize("grip", [None, DONG], ids=["free", "gripped"])
+def test_a_sweep_without_its_energy_split_has_the_same_stresses(grip):
+    """energy=False (what envelope_table asks for) leaves out the dampers' work and
+    nothing else: every other result of a sweep with a re-contact is bitwise the same,
+    and ``energy`` is None rather than a split with holes in it."""
+    a = np.array([15.0, 20.0, 28.0])          # R161 at 15 in: the ball touches again
+    full = batlib.flexible_impact(r161(), a, grip=grip, damping=0.01, history=True)
+    lean = batlib.flexible_impact(r161(), a, grip=grip, damping=0.01, history=True, energy=False)
+    assert full.energy is not None and lean.energy is None
+    assert np.any(np.isfinite(full.recontact))
+    for name in ("v_out", "omega_out", "contact_time", "peak_force", "stress_envelope",
+                 "time_of_max", "modal_exit", "bending_stress", "force", "t"):
+        np.testing.assert_array_equal(getattr(lean, name), getattr(full, name), err_msg=name)
+
+
 def test_a_recontact_is_not_folded_into_the_contact_time():
     """The optimized bat struck at 3 in touches the ball twice: contact_time ends at the first parting, recontact starts later."""
     r = batlib.flexible_impact("optimized", 3.0)
