@@ -214,7 +214,8 @@ def breaking_speed(profile, a, *, wood="sugar maple", slope=None, strength=None,
         ``shear_modulus``, ``wood_density``, ``shear_coefficient``,
         ``n_modes``, ``n_elements``, ``duration``, ``damping`` (default
         :data:`DEFAULT_DAMPING` = 0.01 here, the wood's own, not 0).
-        ``v_ball``, ``omega`` and ``d`` are fixed by the set-up.
+        ``v_ball``, ``omega`` and ``d`` are fixed by the set-up; neither the
+        histories nor the energy split are computed.
 
     Returns
     -------
@@ -257,6 +258,7 @@ def breaking_speed(profile, a, *, wood="sugar maple", slope=None, strength=None,
                    wood_density=w.weight_density, damping=DEFAULT_DAMPING, grip=grip)
     options.update(flexible_options)
     options["history"] = False
+    options["energy"] = False               # the stresses are all it reads: no dampers' work
     a_arr = _v.as_float_array("a", a)
     shape = a_arr.shape
     av = a_arr.ravel()
