@@ -215,13 +215,24 @@ class GrippedStepper:
         under the forces ``F`` (B, S), summed over the steps ``counted`` (B, S) bool: two
         (B,) arrays, in·lbf.
 
-        A step's work is ``y W y - 2 F y.g + F^2 s`` in its start state ``y``; the
-        quadratic forms are evaluated once per sample, all samples as one matrix.
+        A step's work is ``y W y - 2 F y.g + F^2 s`` in its start state ``y``; summed
+        over the counted steps it is ``trace(W G) - 2 g.(sum F y) + s sum F^2``, with
+        ``G`` the sum of ``y y^T``: one product per member for both sets of dashpots.
+        ``counted`` is a prefix of each member's steps (those up to its last own sample).
         """
-        B, T = states.shape[:2]
-        Y = states.reshape(B * T, -1)
+        B = states.shape[0]
         start = stepped - 1
+        if start.size and start[-1] - start[0] + 1 == start.size:    # a run of samples: a view
+            Y = states[:, start[0]:start[-1] + 1].reshape(B, start.size, -1)
+        else:
+            Y = states[:, start].reshape(B, start.size, -1)
+        k = counted.sum(axis=1)
+        G = np.empty((B, Y.shape[2], Y.shape[2]))
+        for b in range(B):
+            Yb = Y[b, :k[b]]
+            G[b] = Yb.T @ Yb
         wF = np.where(counted, F, 0.0)
+        Fy = np.einsum("bt,bti->bi", wF, Y)
         F2 = (wF * F).sum(axis=1)
         out = []
         for form in self.forms:
@@ -229,10 +240,7 @@ class GrippedStepper:
                 out.append(np.zeros(B))
                 continue
             Wyy, g, s = form
-            quad = np.einsum("ti,ti->t", Y @ Wyy, Y).reshape(B, T)[:, start]
-            cross = np.einsum("bti,bi->bt", states.reshape(B, T, -1), g)[:, start]
-            out.append(np.where(counted, quad, 0.0).sum(axis=1) - 2.0 * (wF * cross).sum(axis=1)
-                       + F2 * s)
+            out.append(np.einsum("bij,ij->b", G, Wyy) - 2.0 * (Fy * g).sum(axis=1) + F2 * s)
         return tuple(out)
 
     def _maps(self, stride):

@@ -10,6 +10,8 @@ timed calls are interleaved), medians over repeats:
 
 * the free and the gripped bat (Nathan's R161 and inputs, Dong's hands,
   wood loss factor 0.01), one impact and a 64-point sweep, and their ratios;
+* an envelope table's sweep (49 impact points x 7 speeds, held), as
+  ``envelope_table`` solves it (``energy=False``) and with the energy split;
 * the gripped impact with its free phase stepped step by step (the exact
   one-step map, ``flexible._STEP_FREE_PHASE``) against the closed form;
 * scipy's solve_ivp (RK45) on the same reduced equations
@@ -32,6 +34,7 @@ import numpy as np
 import batlib
 from batlib import flexible
 from batlib.bats import NATHAN_R161, r161
+from batlib.units import mph_to_in_per_s
 from timing import median_time, median_times
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
@@ -98,6 +101,15 @@ def main():
     t_free_sweep, t_grip_sweep, t_step_sweep = (ts[k] for k in sweep)
     t_tight = median_time(lambda: reference(tols[-1]), repeat=3)
     per_impact = t_grip_sweep / A_SWEEP.size
+    # an envelope table's sweep: 49 impact points x 7 relative speeds, the bat at rest,
+    # solved as envelope_table solves it (no energy split) and with the split
+    from batlib.envelope import TABLE_POINTS, TABLE_SPEEDS
+    lo, hi = batlib.Game.mlb().impact_range(bat.length)
+    A, V = np.meshgrid(np.linspace(lo, hi, TABLE_POINTS), TABLE_SPEEDS, indexing="ij")
+    table_kw = dict(v_ball=-mph_to_in_per_s(V.ravel()), omega=0.0, d=0.0, history=False,
+                    **gripped)
+    tt = median_times({e: (lambda e=e: batlib.flexible_impact(bat, A.ravel(), energy=e, **table_kw))
+                       for e in (False, True)}, repeat=3)
 
     print(f"one impact at {A_ONE:g} in, free:     {t_free_one * 1e3:8.2f} ms")
     print(f"one impact at {A_ONE:g} in, gripped:  {t_grip_one * 1e3:8.2f} ms   goal <= 15 ms"
@@ -110,6 +122,9 @@ def main():
     print(f"  the same, free phase stepped:  {t_step_sweep * 1e3:8.2f} ms")
     print(f"  peak memory of the gripped sweep (tracemalloc): {peak_mb:6.1f} MB   goal < 200 MB")
     print(f"  per impact in the gripped sweep:                {per_impact * 1e3:6.2f} ms")
+    print(f"an envelope table's sweep ({A.size} held impacts), energy=False: {tt[False]:6.2f} s"
+          f" ({tt[False] / A.size * 1e3:.2f} ms an impact); with the energy split {tt[True]:6.2f} s"
+          f" ({tt[True] / tt[False]:.2f}x)")
     print(f"ours (200 steps per contact): |v_out error| {err_ours:.1e} against RK45 at rtol 1e-9;"
           f" at 1600 steps {abs(v_fine / v_conv - 1):.1e}")
     for (rtol, atol), e in errors.items():
