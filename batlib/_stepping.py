@@ -28,12 +28,32 @@ touch is reported as ``recontact`` (its time), never folded into it.
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import numpy as np
 
 
+def _where(cond, a, b):
+    """``np.where`` on arrays, a plain conditional on one member's floats: the law is
+    written once for a sweep's members and for a member alone."""
+    if isinstance(cond, np.ndarray):
+        return np.where(cond, a, b)
+    return a if cond else b
+
+
+def _positive(x):
+    return np.maximum(x, 0.0) if isinstance(x, np.ndarray) else max(x, 0.0)
+
+
 class ForceLaw:
-    """Nathan's law for the members of a sweep at once (the step's hot path), elementwise."""
+    """Nathan's law for the members of a sweep at once (the step's hot path), elementwise.
+
+    The law (:meth:`work_and_force`, split into what is fixed within a step and
+    what depends on the end compression) takes arrays of members or one
+    member's floats alike; a step with one member in contact solves it in
+    floats (:meth:`step_force`), where numpy's per-call cost would be most of
+    the work.
+    """
 
     def __init__(self, ball):
         self.k, self.a = ball.stiffness, ball.exponent
@@ -53,24 +73,24 @@ class ForceLaw:
         """What the work from ``u0`` depends on apart from ``u1``: fixed within a step."""
         k, a, b, e2 = self.k, self.a, self.b, self.e2
         has = um > 0.0
-        ums = np.where(has, um, 1.0)
-        wm = np.where(has, k * ums ** (a + 1.0) / (a + 1.0), 0.0)
-        s0 = np.where(has & (u0 > 0.0), e2 * wm * (np.maximum(u0, 0.0) / ums) ** (b + 1.0), 0.0)
+        ums = _where(has, um, 1.0)
+        wm = _where(has, k * ums ** (a + 1.0) / (a + 1.0), 0.0)
+        s0 = _where(has & (u0 > 0.0), e2 * wm * (_positive(u0) / ums) ** (b + 1.0), 0.0)
         return has, um, ums, wm, e2 * wm, s0, k * ums**a
 
     def _at(self, u1, start):
         """Work and force at ``u1`` from a step's start (:meth:`_start`)."""
         k, a, b = self.k, self.a, self.b
         has, um, ums, wm, e2wm, s0, kuma = start
-        up = np.maximum(u1, 0.0)
+        up = _positive(u1)
         pa = up**a
         work_load = e2wm - s0 + (k * pa * up / (a + 1.0) - wm)
         r1 = up / ums
         pb = r1**b
-        work_unload = np.where(has, e2wm * pb * r1 - s0, 0.0)
-        force_unload = np.where(has, kuma * pb, 0.0)
+        work_unload = _where(has, e2wm * pb * r1 - s0, 0.0)
+        force_unload = _where(has, kuma * pb, 0.0)
         load = u1 > um
-        return np.where(load, work_load, work_unload), np.where(load, k * pa, force_unload)
+        return _where(load, work_load, work_unload), _where(load, k * pa, force_unload)
 
     def step_force(self, u0, um, u_free, c, guess):
         """Solve ``F = [P(u1) - P(u0)] / (u1 - u0)`` with ``u1 = u_free + c F`` (c < 0), elementwise.
@@ -81,20 +101,23 @@ class ForceLaw:
         that bracket (bisection when it would leave it), each member frozen
         where it converges, so that it gets the answer it would get alone.
         Arrays of members in, an array of forces (lbf) out; zero where no
-        contact is possible in the step.
+        contact is possible in the step.  One member in contact is solved in
+        floats by the same iteration (:meth:`_step_force_one`).
         """
         f = np.zeros(u0.shape)
         live = ~((u0 <= 0.0) & (u_free <= 0.0))  # no contact possible in this step: zero
-        if not live.any():
+        n_live = np.count_nonzero(live)
+        if n_live == 0:
             return f
-        if not live.all():
+        if n_live == 1:
+            j = int(np.flatnonzero(live)[0])
+            f[j] = self._step_force_one(float(u0[j]), float(um[j]), float(u_free[j]), float(c[j]),
+                                        float(guess[j]))
+            return f
+        if n_live < live.size:
             u0, um, u_free, c, guess = u0[live], um[live], u_free[live], c[live], guess[live]
-        top = np.maximum(u0, u_free)
-        top_m = np.maximum(um, top)
-        hi = np.where(top_m > 0.0, self.k * np.where(top_m > 0.0, top_m, 1.0) ** self.a
-                      * (np.maximum(top, 0.0) / np.where(top_m > 0.0, top_m, 1.0)) ** self.b,
-                      0.0) * (1 + 1e-9) + 1e-9                 # the force at top, unloading
-        lo = np.zeros(top.shape)
+        hi = self._top_force(u0, um, u_free)
+        lo = np.zeros(hi.shape)
         x = np.minimum(np.maximum(guess, lo), hi)
         start = self._start(u0, um)
         done = np.zeros(x.shape, bool)
@@ -118,6 +141,43 @@ class ForceLaw:
             x = np.where(go, np.where((lo < newton) & (newton < hi), newton, 0.5 * (lo + hi)), x)
         f[live] = x
         return f
+
+    def _top_force(self, u0, um, u_free):
+        """The bracket's top: the force at ``max(u0, u_free)`` on the unloading branch
+        through ``max(um, that)``, a hair above (arrays or floats)."""
+        top = _where(u0 > u_free, u0, u_free)
+        top_m = _where(um > top, um, top)
+        pos = top_m > 0.0
+        tm = _where(pos, top_m, 1.0)
+        return _where(pos, self.k * tm ** self.a * (_positive(top) / tm) ** self.b, 0.0) \
+            * (1 + 1e-9) + 1e-9
+
+    def _step_force_one(self, u0, um, u_free, c, guess):
+        """:meth:`step_force`'s iteration for one member, in floats (the same steps)."""
+        hi = self._top_force(u0, um, u_free)
+        lo = 0.0
+        x = min(max(guess, lo), hi)
+        start = self._start(u0, um)
+        for _ in range(60):
+            u1 = u_free + c * x
+            du = u1 - u0
+            work, force = self._at(u1, start)
+            if abs(du) < 1e-12:
+                dg, slope = force, 0.0
+            else:
+                dg = work / du
+                slope = (force - dg) / du
+            res = x - dg
+            if abs(res) <= 1e-11 * hi:
+                break
+            if res < 0.0:
+                lo = x
+            else:
+                hi = x
+            d = 1.0 - c * slope
+            newton = x - res / d if d != 0.0 else math.nan
+            x = newton if lo < newton < hi else 0.5 * (lo + hi)
+        return x
 
 
 @dataclasses.dataclass

@@ -374,7 +374,7 @@ def test_the_steppers_float_force_law_is_the_balls():
 
 
 def test_the_step_force_is_each_members_own_root():
-    """ForceLaw.step_force, for many members at once: each force solves F = [P(u1) - P(u0)] / (u1 - u0) with u1 = u_free + c F (an independent root, brentq, to 1e-9), is zero where no contact is possible, and is bitwise what the member gets alone (members do not share iterations)."""
+    """ForceLaw.step_force, for many members at once: each force solves F = [P(u1) - P(u0)] / (u1 - u0) with u1 = u_free + c F (an independent root, brentq, to 1e-9), is zero where no contact is possible, and is bitwise what the member gets alone (members do not share iterations; a member alone is solved in Python floats by the same iteration, so this also checks the float path against the array path for 240 members)."""
     from scipy.optimize import brentq
     from batlib._stepping import ForceLaw as _ForceLaw
     law = _ForceLaw(batlib.Ball(restitution=0.55))
