@@ -262,32 +262,39 @@ def run(stepper, law, phi, X, dt, max_steps, stride, step_free=False, losses=Tru
             F_prev, F, u = F, np.zeros(B), u_free.copy()
             if len(near):
                 # every member near its ball at once: the force (each its own root), then its bookkeeping
-                u_prev = u_old[near]
-                f = law.step_force(u_prev, um[near], u_free[near], c[near], guess[near])
+                u_prev, un, cn = u_old[near], u_free[near], c[near]
+                f = law.step_force(u_prev, um[near], un, cn, guess[near])
                 F[near] = f
-                ub = u_free[near] + c[near] * f
+                ub = un + cn * f
                 u[near] = ub
                 um[near] = np.maximum(um[near], ub)
                 peak[near] = np.maximum(peak[near], f)
                 st = stepping[near]
-                again = (ub > 0.0) & ~st            # a free member touches again
-                for j in np.flatnonzero(again):
-                    b = near[j]
-                    if recontact[b] != recontact[b]:
-                        recontact[b] = t - dt + (-u_prev[j] / (ub[j] - u_prev[j])) * dt
-                    retro.append((int(b), int(anchor[b]) + ((step - 1 - int(anchor[b])) // stride)
-                                  * stride, step))
-                    left[b] = touched[b] = False
-                    owns[b, i] = True
-                st = st | again
-                touched[near[st & (ub > 0.0)]] = True
-                leaving = st & touched[near] & (ub <= 0.0) & ~left[near]
-                first = leaving & np.isnan(t_leave[near])      # when the compression crossed zero
-                t_leave[near[first]] = t - dt + (u_prev[first] / (u_prev[first] - ub[first])) * dt
-                left[near[leaving]] = True
+                pos = ub > 0.0
+                again = pos & ~st                   # a free member touches again
+                touch_again = again.any()
+                if touch_again:
+                    for j in np.flatnonzero(again):
+                        b = near[j]
+                        if recontact[b] != recontact[b]:
+                            recontact[b] = t - dt + (-u_prev[j] / (ub[j] - u_prev[j])) * dt
+                        retro.append((int(b), int(anchor[b])
+                                      + ((step - 1 - int(anchor[b])) // stride) * stride, step))
+                        left[b] = touched[b] = False
+                        owns[b, i] = True
+                    st = st | again
+                touched[near[st & pos]] = True
+                leaving = st & touched[near] & ~pos & ~left[near]
+                if leaving.any():
+                    first = leaving & np.isnan(t_leave[near])  # when the compression crossed zero
+                    t_leave[near[first]] = t - dt + (u_prev[first] / (u_prev[first] - ub[first])) * dt
+                    left[near[leaving]] = True
                 stop = st & left[near] & (f == 0.0)
-                anchor[near[stop]] = step
-                stepping[near] = st & ~stop
+                if stop.any():
+                    anchor[near[stop]] = step
+                    stepping[near] = st & ~stop
+                elif touch_again:
+                    stepping[near] = st
             X = X_free - F[:, None, None] * push
             states[:, i] = X
             forces[:, i] = F
