@@ -149,7 +149,7 @@ def _step_maps(model, dt):
         forms.append((W[:n, :n], W[:n, n:], W[n:, n:]))
     if len(cache) >= _CACHED_STEPS:
         cache.pop(next(iter(cache)))
-    cache[dt] = dict(Phi=E[:n, :n], Gam=E[:n, n:], forms=forms, strided={})
+    cache[dt] = dict(Phi=E[:n, :n], Gam=E[:n, n:], forms=forms, strided={}, waves={})
     return cache[dt]
 
 
@@ -195,6 +195,7 @@ class GrippedStepper:
         self.push = (phi @ maps["Gam"].T).reshape(-1, 2, m)                # response to F = 1
         self.c = -(phi * self.push[:, 0]).sum(axis=1)
         self._strided = maps["strided"]
+        self._waves = maps["waves"]
         self.forms = []
         for form in maps["forms"]:
             if form is None:
@@ -259,17 +260,36 @@ class GrippedStepper:
             self._strided[stride] = (np.linalg.matrix_power(self.Phi, stride), Ws)
         return self._strided[stride]
 
+    def _decays(self, n, stride):
+        """``e^(sigma tau) cos(w tau)`` and ``e^(sigma tau) sin(w tau)`` of each kept
+        root at ``tau = j stride dt``, j = 1..n: (n, kept) each, and ``tau`` (n,), s.
+
+        The powers of one sample's factor ``e^(lambda stride dt)`` (a running
+        product: relative error about ``j`` x 1e-16, 1e-13 over a 5-ms window,
+        at a seventh of the cost of an exponential, a cosine and a sine per
+        entry), kept with the model's maps at this step, per stride, for the
+        longest ``n`` asked: :meth:`free_gap` and :meth:`free` after it, and the
+        next impact at this step, share them.
+        """
+        have = self._waves.get(stride)
+        if have is None or have[0].shape[0] < n:
+            sigma, w = _eigen_solution(self.model)[:2]
+            h = stride * self.dt
+            powers = np.cumprod(np.broadcast_to(np.exp(h * (sigma + 1j * w)), (n, sigma.size)),
+                                axis=0)
+            have = (powers.real.copy(), powers.imag.copy(), np.arange(1, n + 1) * h)
+            self._waves[stride] = have
+        return tuple(x[:n] for x in have)
+
     def _modal_coefficients(self, X, n, stride):
         """The damped modes' real coefficients at the samples of :meth:`free`: the
         decays times cosines and sines (n, kept), the initial (p, q) (B, kept) and the
         sample times (s after ``X``)."""
-        sigma, w, R, Vi, n_pairs = _eigen_solution(self.model)
+        Vi = _eigen_solution(self.model)[3]
         N = self.model.K
-        tau = np.arange(1, n + 1) * stride * self.dt
         z = X[:, 0, :N] @ Vi[:, :N].T + X[:, 1, :N] @ Vi[:, N:].T             # (B, kept)
-        decay = np.exp(tau[:, None] * sigma)
-        return (decay * np.cos(tau[:, None] * w), decay * np.sin(tau[:, None] * w), z.real,
-                z.imag, tau)
+        dc, ds, tau = self._decays(n, stride)
+        return dc, ds, z.real, z.imag, tau
 
     def free_gap(self, X, n, stride, phi):
         """The compression ``phi . q`` of the free motion at the samples of :meth:`free`:
