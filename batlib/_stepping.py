@@ -244,6 +244,7 @@ def run(stepper, law, phi, X, dt, max_steps, stride, step_free=False, losses=Tru
     step = 0
     hold = 0                               # step until which to step even if all are free
     members = np.arange(B)
+    calm = False                           # every member stepping, touched, not yet left
     while True:
         first_step = i + 1
         while step < max_steps and (step_free or step < hold or stepping.any()):
@@ -255,7 +256,7 @@ def run(stepper, law, phi, X, dt, max_steps, stride, step_free=False, losses=Tru
             was_stepping[:, i] = stepping
             if stride > 1:
                 owns[:, i] = stepping | ((step - anchor) % stride == 0)
-            near = members if stepping.all() else \
+            near = members if calm or stepping.all() else \
                 np.flatnonzero(stepping | (u_free > 0.0) | (u > 0.0))
             guess = 2.0 * F - F_prev
             u_old = u
@@ -269,32 +270,34 @@ def run(stepper, law, phi, X, dt, max_steps, stride, step_free=False, losses=Tru
                 u[near] = ub
                 um[near] = np.maximum(um[near], ub)
                 peak[near] = np.maximum(peak[near], f)
-                st = stepping[near]
                 pos = ub > 0.0
-                again = pos & ~st                   # a free member touches again
-                touch_again = again.any()
-                if touch_again:
-                    for j in np.flatnonzero(again):
-                        b = near[j]
-                        if recontact[b] != recontact[b]:
-                            recontact[b] = t - dt + (-u_prev[j] / (ub[j] - u_prev[j])) * dt
-                        retro.append((int(b), int(anchor[b])
-                                      + ((step - 1 - int(anchor[b])) // stride) * stride, step))
-                        left[b] = touched[b] = False
-                        owns[b, i] = True
-                    st = st | again
-                touched[near[st & pos]] = True
-                leaving = st & touched[near] & ~pos & ~left[near]
-                if leaving.any():
-                    first = leaving & np.isnan(t_leave[near])  # when the compression crossed zero
-                    t_leave[near[first]] = t - dt + (u_prev[first] / (u_prev[first] - ub[first])) * dt
-                    left[near[leaving]] = True
-                stop = st & left[near] & (f == 0.0)
-                if stop.any():
-                    anchor[near[stop]] = step
-                    stepping[near] = st & ~stop
-                elif touch_again:
-                    stepping[near] = st
+                if not (calm and pos.all()):     # calm and still pressed: nothing to book
+                    st = stepping[near]
+                    again = pos & ~st                   # a free member touches again
+                    touch_again = again.any()
+                    if touch_again:
+                        for j in np.flatnonzero(again):
+                            b = near[j]
+                            if recontact[b] != recontact[b]:
+                                recontact[b] = t - dt + (-u_prev[j] / (ub[j] - u_prev[j])) * dt
+                            retro.append((int(b), int(anchor[b])
+                                          + ((step - 1 - int(anchor[b])) // stride) * stride, step))
+                            left[b] = touched[b] = False
+                            owns[b, i] = True
+                        st = st | again
+                    touched[near[st & pos]] = True
+                    leaving = st & touched[near] & ~pos & ~left[near]
+                    if leaving.any():
+                        first = leaving & np.isnan(t_leave[near])  # when the compression crossed zero
+                        t_leave[near[first]] = t - dt + (u_prev[first] / (u_prev[first] - ub[first])) * dt
+                        left[near[leaving]] = True
+                    stop = st & left[near] & (f == 0.0)
+                    if stop.any():
+                        anchor[near[stop]] = step
+                        stepping[near] = st & ~stop
+                    elif touch_again:
+                        stepping[near] = st
+                    calm = bool(stepping.all() and touched.all() and not left.any())
             X = X_free - F[:, None, None] * push
             states[:, i] = X
             forces[:, i] = F

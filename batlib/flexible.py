@@ -488,13 +488,13 @@ def _results(model, hist, phi, E, ball, vb, frame, omega, d, shape, history, gri
         b = eta.shape[0]
         # one product, time last: the maximum over time then runs along memory
         sig = (sigma_shape @ eta.reshape(-1, K).T).reshape(n, b, T)             # (n, b, T)
-        mine = np.abs(sig, out=None if history else sig)
+        if history:                  # the history in its own layout, from its own product
+            sigma_hist.append(eta @ sigma_shape.T)                              # (b, T, n)
+        mine = np.abs(sig, out=sig)
         if not (width == T and np.all(counts[s:s + rows] == T)):
             mine = np.take_along_axis(mine, idx[None, s:s + rows], axis=2)
         env[s:s + rows], when[s:s + rows] = _refined_max(mine, t_own[s:s + rows],
                                                          counts[s:s + rows])
-        if history:
-            sigma_hist.append(sig.transpose(1, 2, 0))                          # (b, T, n)
 
     # energies (in·lbf) and results at each member's own last sample
     pick = np.arange(B)
@@ -535,7 +535,7 @@ def _results(model, hist, phi, E, ball, vb, frame, omega, d, shape, history, gri
                modal_exit=np.stack([exit_eta, exit_rate], axis=1).reshape(shape + (2, K0)),
                t=None, force=None, moment=None, bending_stress=None, handle_velocity=None)
     if history:
-        sig = np.concatenate(sigma_hist)
+        sig = sigma_hist[0] if len(sigma_hist) == 1 else np.concatenate(sigma_hist)
         vel = model.node_velocity(hist.states, omega, d)
         out.update(t=hist.t, force=hist.forces.reshape(shape + (T,)),
                    moment=(sig * (np.pi * radius**3 / 4.0)).reshape(shape + (T, n)),
