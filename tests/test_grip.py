@@ -361,6 +361,28 @@ def test_the_closed_form_history_is_the_stepped_one(monkeypatch):
         np.testing.assert_allclose(mine, ref, atol=1e-9 * np.abs(ref).max(), err_msg=name)
 
 
+
+def test_the_free_phases_decays_are_its_exponentials_however_long_the_window():
+    """The closed form's decays and phases, e^(sigma t) cos(w t) and e^(sigma t) sin(w t) of
+    every kept root of the held R161, formed as powers of one sample's factor and kept with
+    the model's maps, equal the exponential, cosine and sine at t = j stride dt to 1e-12
+    (they are at most 1 in size; a running product's error grows as j x 1e-16): asked
+    for a short window, then a longer one (the kept decays extended, not cut short), then
+    the short one again (a prefix of the long one), at strides 1 and 3."""
+    from batlib import _maps
+    model = _model(r161(), DONG, damping=0.01, **NATHAN)
+    dt = 4.9e-6
+    stepper = model.stepper(dt, np.zeros((1, model.K + 1)))
+    sigma, w = _maps._eigen_solution(model)[:2]
+    for n, stride in [(60, 1), (1600, 1), (60, 1), (500, 3)]:
+        dc, ds, tau = stepper._decays(n, stride)
+        t = np.arange(1, n + 1)[:, None] * stride * dt
+        assert dc.shape == ds.shape == (n, sigma.size)
+        np.testing.assert_allclose(tau, t[:, 0], rtol=1e-15)
+        np.testing.assert_allclose(dc, np.exp(sigma * t) * np.cos(w * t), rtol=0, atol=1e-12)
+        np.testing.assert_allclose(ds, np.exp(sigma * t) * np.sin(w * t), rtol=0, atol=1e-12)
+
+
 # ------------------------------------------------- the window's duration
 def _held_271(a, v_mph, scale, duration):
     """Chapter 8's set-up: the 271 turn in bat-grade maple held by Dong's hands (``scale``
