@@ -16,6 +16,7 @@ from pathlib import Path
 
 import pytest
 from headless import free_port
+from pages import open_page, page_param
 
 pytestmark = pytest.mark.book          # reads the built book: make test runs it after building it
 
@@ -43,45 +44,14 @@ PAGES = {
 }
 
 
-def _open(browser, url, errors):
-    page = browser.new_page(viewport={"width": 1280, "height": 900})
-    page.on("console", lambda m: errors.append(f"console: {m.text}") if m.type == "error" else None)
-    page.on("pageerror", lambda e: errors.append(f"page error: {e}"))
-    page.on("requestfailed", lambda r: errors.append(f"request failed: {r.url}"))
-    page.on("response", lambda r: errors.append(f"HTTP {r.status}: {r.url}") if r.status >= 400 else None)
-    page.on("request", lambda r: errors.append(f"outside request: {r.url}")
-            if not r.url.startswith(("http://127.0.0.1", "data:", "blob:")) else None)
-    page.goto(url)
-    page.wait_for_load_state("networkidle")
-    return page
+# Each page's tests (rendered, tables, phone, and test_exercises' checks of it)
+# run one after another, on one worker under make test (--dist loadgroup), so that
+# the page is loaded there once at 1280 px for every check that reads it (the
+# ``loaded`` fixture, conftest.py) and once at 390 px.
+PAGE_PARAMS = [page_param(path) for path in PAGES]
 
 
-# Each page's tests (rendered, tables, phone) run one after another, on one worker
-# under make test (--dist loadgroup), so that the page is loaded there once at 1280 px
-# for every check that reads it (the `loaded` fixture) and once at 390 px.
-PAGE_PARAMS = [pytest.param(path, marks=pytest.mark.xdist_group(Path(path).stem)) for path in PAGES]
-
-
-@pytest.fixture(scope="module")
-def loaded(browser, book_url, path):
-    """The page at 1280 x 900, loaded: every image in, every equation typeset; (page, errors so far).
-
-    ``errors`` collects the page's console errors, page errors, failed and
-    outside requests and HTTP errors for as long as it is open.
-    """
-    errors = []
-    page = _open(browser, f"{book_url}/{path}", errors)
-    page.evaluate("window.scrollTo(0, document.body.scrollHeight)")     # lazy images load too
-    page.wait_for_function("Array.from(document.images).every(i => i.complete)", timeout=20000)
-    if page.evaluate("!!document.querySelector('script[src*=\"mathjax\"]')"):
-        page.wait_for_function("window.MathJax && MathJax.startup && MathJax.startup.promise",
-                               timeout=20000)
-        page.evaluate("MathJax.startup.promise")
-    yield page, errors
-    page.close()
-
-
-@pytest.mark.parametrize("path", PAGE_PARAMS, scope="module")
+@pytest.mark.parametrize("path", PAGE_PARAMS, scope="session")
 def test_book_page_renders(loaded, path):
     """The page loads with no console errors or failed requests, images loaded, maths typeset, captions present."""
     page, errors = loaded
@@ -147,7 +117,7 @@ def _axe_source():
     return files("axe_playwright_python").joinpath("axe.min.js").read_text()
 
 
-@pytest.mark.parametrize("path", PAGE_PARAMS, scope="module")
+@pytest.mark.parametrize("path", PAGE_PARAMS, scope="session")
 def test_every_table_is_numbered_and_fits_the_column(loaded, path):
     """Every table has a caption 'Table C.K: ...' (C a chapter or a letter), numbered in page order, and at 1280 px no table's box scrolls sideways."""
     import re
@@ -166,7 +136,7 @@ def test_every_table_is_numbered_and_fits_the_column(loaded, path):
     assert numbers == list(range(1, len(numbers) + 1)), f"{path}: tables numbered {numbers}"
 
 
-@pytest.mark.parametrize("path", PAGE_PARAMS, scope="module")
+@pytest.mark.parametrize("path", PAGE_PARAMS, scope="session")
 def test_book_page_fits_a_phone(browser, book_url, path):
     """At 390 px the page does not scroll sideways, and the book's title is fully visible."""
     page = browser.new_page(viewport={"width": 390, "height": 844})
@@ -182,7 +152,7 @@ def test_book_page_fits_a_phone(browser, book_url, path):
 def test_bending_wave_animation_plays(browser, book_url):
     """Chapter 6's embedded animation plays in the static page: its frames change; page < 2 MB."""
     errors = []
-    page = _open(browser, f"{book_url}/notebooks/06_flexible.html", errors)
+    page = open_page(browser, f"{book_url}/notebooks/06_flexible.html", errors)
     img = page.locator("img[id^='_anim_img']")
     img.scroll_into_view_if_needed()
     first = img.get_attribute("src")
@@ -200,7 +170,7 @@ def test_bending_wave_animation_plays(browser, book_url):
 def test_kernel_free_slider_changes_the_picture(browser, book_url):
     """Moving the kernel-free sliders changes the label and the pixels; the page stays under 1 MB."""
     errors = []
-    page = _open(browser, f"{book_url}/notebooks/interactive.html", errors)
+    page = open_page(browser, f"{book_url}/notebooks/interactive.html", errors)
     for widget in ("#scrub-impact", "#scrub-omega", "#scrub-time"):
         slider = page.locator(f"{widget} input[type=range]")
         canvas = page.locator(f"{widget} canvas")

@@ -12,6 +12,7 @@ from pathlib import Path
 
 import nbformat
 import pytest
+from pages import page_param
 
 pytestmark = pytest.mark.book          # reads the built book: make test runs it after building it
 
@@ -85,16 +86,16 @@ def _text(page):
     return " ".join(page.evaluate("document.querySelector('main').innerText").split())
 
 
-@pytest.mark.parametrize("path", list(SOURCES))
-def test_teacher_edition_every_exercise_has_its_solution(browser, book_url, path):
+# Each page's check runs beside test_browser's checks of the same page and reads
+# the page they loaded (``page_param``, the ``loaded`` fixture in conftest.py).
+@pytest.mark.parametrize("path", [page_param(path) for path in SOURCES], scope="session")
+def test_teacher_edition_every_exercise_has_its_solution(loaded, path):
     """On the teacher's page each exercise reads 'Exercise C.K (title)' in order and has its solution, whose text is there."""
-    page = browser.new_page()
-    page.goto(f"{book_url}/{path}")
+    page, _ = loaded
     found = _exercises_on(page)
     text = _text(page)
     # the folded solutions' text is in the page (innerText skips hidden text: read textContent)
     content = " ".join(page.evaluate("document.querySelector('main').textContent").split())
-    page.close()
     expected = SOURCES[path]
     assert [f[0] for f in found] == [label for label, _, _ in expected]
     for (label, title, prose), (_, shown, solution) in zip(expected, found):
@@ -105,13 +106,12 @@ def test_teacher_edition_every_exercise_has_its_solution(browser, book_url, path
     assert "Solution to Exercise" in text
 
 
-def test_instructors_page_links_every_exercise(browser, book_url):
+@pytest.mark.parametrize("path", [page_param("book/instructors.html")], scope="session")
+def test_instructors_page_links_every_exercise(loaded, path):
     """The instructors' table links each of the 29 exercises, by label, to its page, named as it is numbered."""
-    page = browser.new_page()
-    page.goto(f"{book_url}/book/instructors.html")
+    page, _ = loaded
     links = page.evaluate("""() => Array.from(document.querySelectorAll('#tab-instructors-exercises tbody a'))
         .map(a => [a.getAttribute('href'), a.textContent.trim().replace(/\u2019/g, "'")])""")
-    page.close()
     expected = [(f"../{path}#{label}", f"Exercise {label[3:].replace('-', '.')} ({title})")
                 for path, entries in SOURCES.items() for label, title, _ in entries]
     assert [tuple(link) for link in links] == expected
