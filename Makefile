@@ -51,13 +51,11 @@ book: $(STAMP)
 # both editions' pages) read the built books, so they run last.
 NB_RUN := _build/nbval-run
 XDIST  ?= -n 2 --dist loadfile --no-loadscope-reorder   # the longest files first (tests/nbval_extras.py)
-# The tests that read the built book run in one process.  On two workers
-# (XDIST_BOOK="-n 2 --dist loadgroup": each page's checks, and the classroom
-# app's, grouped on one worker) the phase took 200-240 s against 330 s, but the
-# app's first page load, beside Chromium rendering the chapters on a loaded
-# machine, still passed its 90-s limit in one run of three, even with the
-# fixture no longer rendering the app twice.
-XDIST_BOOK ?=
+# The tests that read the built book on two workers, each page's checks (and the
+# classroom app's) grouped on one worker: 108-112 s against 141 s in one process
+# (quiet machine), 138 s with a busy loop on one core; the app's slowest test took
+# 8-15 s of its 90-s limit in those runs.  Set XDIST_BOOK= for one process.
+XDIST_BOOK ?= -n 2 --dist loadgroup
 
 test: $(STAMP) chromium
 	$(PY) book/execution_cache.py check
