@@ -51,11 +51,14 @@ book: $(STAMP)
 # both editions' pages) read the built books, so they run last.
 NB_RUN := _build/nbval-run
 XDIST  ?= -n 2 --dist loadfile --no-loadscope-reorder   # the longest files first (tests/nbval_extras.py)
-# The tests that read the built book on two workers, each page's checks (and the
-# classroom app's) grouped on one worker: 108-112 s against 141 s in one process
-# (quiet machine), 138 s with a busy loop on one core; the app's slowest test took
-# 8-15 s of its 90-s limit in those runs.  Set XDIST_BOOK= for one process.
-XDIST_BOOK ?= -n 2 --dist loadgroup
+# The tests that read the built book run in one process (141 s on a quiet
+# machine).  On two workers (XDIST_BOOK="-n 2 --dist loadgroup": each page's
+# checks, and the classroom app's, grouped on one worker) the phase took 108-112 s,
+# but in a fresh clone's make test the app's first page load hung past its 90-s
+# limit while the other worker ran the student notebooks: Voila's log shows the
+# first visitor's kernel started and never connected (the next visitor's did, in
+# 6 s).  At 0.3.0 it had passed its limit in one run of three too.
+XDIST_BOOK ?=
 
 test: $(STAMP) chromium
 	$(PY) book/execution_cache.py check
