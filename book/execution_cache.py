@@ -18,7 +18,7 @@ shows.  This script adds what it cannot see:
     rather than executing every notebook a second time.
 ``status``
     Prints, for each notebook of the book, whether a build would take it
-    from the cache or execute it.
+    from the cache or execute it (every one, if the library changed).
 
 Run as ``python book/execution_cache.py check|import DIR|status``.
 """
@@ -48,13 +48,19 @@ def library_key(root=ROOT):
     return digest.hexdigest()
 
 
+def library_changed(root=ROOT):
+    """True if the library's key differs from the one the cache was filled under (or none is kept)."""
+    key_file = root / "_build" / ".jupyter_cache" / "batlib.key"
+    return not (key_file.exists() and key_file.read_text().strip() == library_key(root))
+
+
 def check(root=ROOT):
     """Empty the cache and Sphinx's environment if the library changed; return True if so."""
     cache = root / "_build" / ".jupyter_cache"
     key_file = cache / "batlib.key"
-    key = library_key(root)
-    if key_file.exists() and key_file.read_text().strip() == key:
+    if not library_changed(root):
         return False
+    key = library_key(root)
     for path in (cache, root / "_build" / ".doctrees"):
         shutil.rmtree(path, ignore_errors=True)
     cache.mkdir(parents=True, exist_ok=True)
@@ -93,8 +99,11 @@ def import_executed(folder, root=ROOT):
 
 
 def status(root=ROOT):
-    """``{notebook path: True if a build takes it from the cache}``."""
+    """``{notebook path: True if a build takes it from the cache}``: none is, if the library
+    changed (the build's ``check`` will empty the cache first)."""
     import nbformat
+    if library_changed(root):
+        return {source: False for source in book_notebooks(root)}
     cache, out = _cache(root), {}
     for source in book_notebooks(root):
         try:

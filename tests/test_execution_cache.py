@@ -102,3 +102,29 @@ def test_the_library_key_sees_data_files_and_the_pinned_environment(tmp_path):
     env = root / "environment.txt"
     env.write_text(env.read_text() + "\n")
     assert execution_cache.library_key(root) != key
+
+
+def test_status_says_every_notebook_executes_after_a_change_to_batlib(tmp_path):
+    """status() reads the cache as the next build will: every notebook cached after they are
+    put in under the library's key; none after a change to batlib (check empties the cache)."""
+    from jupyter_cache import get_cache
+    from jupyter_cache.base import CacheBundleIn
+    root = _scratch_library(tmp_path)
+    shutil.copy(ROOT / "_toc.yml", root / "_toc.yml")
+    books = execution_cache.book_notebooks()
+    for path in books:
+        (root / path.relative_to(ROOT)).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy(path, root / path.relative_to(ROOT))
+    assert execution_cache.library_changed(root) and execution_cache.check(root)
+    cache = get_cache(str(root / "_build" / ".jupyter_cache"))
+    for path in books:
+        nb = nbformat.read(str(path), as_version=4)
+        cache.cache_notebook_bundle(CacheBundleIn(nb, str(root / path.relative_to(ROOT))),
+                                    check_validity=False)
+    assert not execution_cache.library_changed(root)
+    assert set(execution_cache.status(root).values()) == {True}
+    module = root / "batlib" / "ball.py"
+    module.write_text(module.read_text() + "\n# a change to the physics\n")
+    assert execution_cache.library_changed(root)
+    status = execution_cache.status(root)
+    assert len(status) == len(books) and set(status.values()) == {False}
