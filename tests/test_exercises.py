@@ -55,7 +55,7 @@ def exercises_in_sources():
 SOURCES = exercises_in_sources()
 
 
-def test_the_sources_hold_28_exercises_each_with_its_solution():
+def test_the_sources_hold_29_exercises_each_with_its_solution():
     """29 exercises in the chapters, labelled ex-C-K in order, each with one solution tied to it."""
     total, without_prose = 0, []
     for page, entries in SOURCES.items():
