@@ -48,19 +48,24 @@ def library_key(root=ROOT):
     return digest.hexdigest()
 
 
+def _kept_key(root):
+    """The library key the cache was filled under, or None."""
+    key_file = root / "_build" / ".jupyter_cache" / "batlib.key"
+    return key_file.read_text().strip() if key_file.exists() else None
+
+
 def library_changed(root=ROOT):
     """True if the library's key differs from the one the cache was filled under (or none is kept)."""
-    key_file = root / "_build" / ".jupyter_cache" / "batlib.key"
-    return not (key_file.exists() and key_file.read_text().strip() == library_key(root))
+    return library_key(root) != _kept_key(root)
 
 
 def check(root=ROOT):
     """Empty the cache and Sphinx's environment if the library changed; return True if so."""
     cache = root / "_build" / ".jupyter_cache"
     key_file = cache / "batlib.key"
-    if not library_changed(root):
-        return False
     key = library_key(root)
+    if key == _kept_key(root):
+        return False
     for path in (cache, root / "_build" / ".doctrees"):
         shutil.rmtree(path, ignore_errors=True)
     cache.mkdir(parents=True, exist_ok=True)
