@@ -210,6 +210,9 @@ class EnvelopeTable:
 
 _CACHE: dict = {}
 _CACHE_SIZE = 16
+# what a table's solve produces, kept on disk (its other fields are its inputs)
+_ON_DISK = ("a", "speed", "stress", "section", "efficiency", "length", "stress_by_stiffness",
+            "peak_time")
 
 
 def _profile_key(profile):
@@ -291,11 +294,8 @@ def envelope_table(profile, *, wood="sugar maple", grip=DEFAULT_GRIP, damping=DE
                 np.asarray(prof.radius(xs), float).tobytes()) + key[1:]
     stored = _disk_cache.load("envelope", disk_key)
     if stored is not None:
-        table = EnvelopeTable(a=stored["a"], speed=stored["speed"], stress=stored["stress"],
-                              section=stored["section"], efficiency=stored["efficiency"],
-                              length=float(stored["length"]), wood=w, grip=grip, damping=damping,
-                              stiffness=k, stress_by_stiffness=stored["stress_by_stiffness"],
-                              peak_time=stored["peak_time"])
+        table = EnvelopeTable(**dict(stored, length=float(stored["length"])), wood=w, grip=grip,
+                              damping=damping, stiffness=k)
         return _remember(key, table)
     a = np.linspace(lo, hi, n_points)
     A, V = np.meshgrid(a, v, indexing="ij")
@@ -320,9 +320,8 @@ def envelope_table(profile, *, wood="sugar maple", grip=DEFAULT_GRIP, damping=DE
                           length=float(prof.length), wood=w, grip=grip, damping=damping,
                           stiffness=k, stress_by_stiffness=np.stack(peaks, axis=-1),
                           peak_time=np.maximum(nominal[3], 1e-7))
-    _disk_cache.store("envelope", disk_key, {
-        name: np.asarray(getattr(table, name)) for name in
-        ("a", "speed", "stress", "section", "efficiency", "length", "stress_by_stiffness", "peak_time")})
+    _disk_cache.store("envelope", disk_key,
+                      {name: np.asarray(getattr(table, name)) for name in _ON_DISK})
     return _remember(key, table)
 
 
